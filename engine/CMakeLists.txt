@@ -1,0 +1,28 @@
+# shearlab_engine: the physics, no GL, no JSON; Eigen and OpenMP only.
+add_library(shearlab_engine STATIC
+  boundaries.cc
+  checkpoint.cc
+  contacts.cc
+  guards.cc
+  integrators.cc
+  neighbors.cc
+  observables.cc
+  prepare.cc
+  scene.cc
+  scene_schema.cc
+  simulation.cc
+  state.cc
+  steady_state.cc
+)
+target_include_directories(shearlab_engine PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(shearlab_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+target_compile_definitions(shearlab_engine PUBLIC SHEARLAB_VERSION="${PROJECT_VERSION}")
+
+# shearlab_io: presets, logs, summaries and XYZ files (nlohmann-json).
+add_library(shearlab_io STATIC
+  io/observable_log.cc
+  io/preset.cc
+  io/summary.cc
+  io/xyz.cc
+)
+target_link_libraries(shearlab_io PUBLIC shearlab_engine nlohmann_json::nlohmann_json)

@@ -1,0 +1,49 @@
+// Contact forces: harmonic normal spring, tangential spring k_t with a Coulomb cap (sliding vs
+// rolling), torques. One pass over the neighbour list per step does, for each pair and in the
+// order of docs/physics.md: the power u . f of the previous step's contact (with the velocities
+// of that step, still stored), xi += u_T dt, then the new overlap, cap and forces.
+#pragma once
+#include "neighbors.h"
+#include "state.h"
+
+namespace shearlab {
+
+struct ContactLaw {
+  double kn = 1000;
+  double kt = 500;
+  double mu = 0;  // 0: frictionless, no tangential state or torques at all
+  bool friction() const { return mu > 0; }
+};
+
+// Powers dissipated by contacts (>= 0 when dissipating): -sum u_N f_N (normal, the rate of
+// elastic energy change), and -sum u_T f_T over sliding and over rolling contacts.
+struct ContactPower {
+  double normal = 0, sliding = 0, rolling = 0;
+  double total() const { return normal + sliding + rolling; }
+  ContactPower& operator+=(const ContactPower& o) {
+    normal += o.normal, sliding += o.sliding, rolling += o.rolling;
+    return *this;
+  }
+};
+
+// Relative velocity of j's contact point with respect to i's, along n and t = (-n_y, n_x).
+struct RelativeVelocity {
+  double normal, tangential;
+};
+inline RelativeVelocity relativeVelocity(double dvx, double dvy, double nx, double ny,
+                                         double spinSum /* R_i w_i + R_j w_j */) {
+  return {dvx * nx + dvy * ny, -dvx * ny + dvy * nx - spinSum};
+}
+
+// Computes this step's contact forces and torques into s.p.fx/fy/tq (zeroed first).
+// If `previousValid`, the stored contacts are first advanced with the stored velocities and
+// their power is added to `previous`; otherwise tangential springs are not advanced (first
+// step after preparation or a change of law).
+void computeContactForces(State& s, NeighborList& nl, const ContactLaw& law, double dt,
+                          bool previousValid, ContactPower& previous, int threads);
+
+// Power of the contacts as stored (the last step) with the current velocities: the same
+// numbers the next force pass will add to `previous`.
+ContactPower storedContactPower(const State& s, const NeighborList& nl, const ContactLaw& law);
+
+}  // namespace shearlab

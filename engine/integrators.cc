@@ -1,0 +1,127 @@
+#include "integrators.h"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace shearlab {
+namespace {
+
+void applySedimentation(State& s, const Sedimentation& sed) {
+  Particles& p = s.p;
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (!p.isFree(i)) continue;
+    p.fy[i] -= sed.gravity * M_PI * p.R[i] * p.R[i];
+    const double h = p.R[i] - p.y[i];
+    if (h > 0) p.fy[i] += sed.floorKn * h;
+  }
+}
+
+struct RowResult {
+  double dvisc = 0;
+  double maxDisp2 = 0;
+};
+
+template <bool Friction, bool Capped>
+void integrateRow(State& s, const NeighborList& nl, const AffineFlow& flow, double dt, double cap,
+                  double sinceBuild, int32_t begin, int32_t end, RowResult& out) {
+  Particles& p = s.p;
+  const double invDrag = 1.0 / translationalDrag();
+  const double cd = translationalDrag();
+  const double wa = flow.omega();
+  const double topVx = s.walls.topVx, topVy = s.walls.topVy;
+  const double affineShift = flow.gammaDot * sinceBuild;
+  double dvisc = 0, maxDisp2 = 0;
+  for (int32_t i = begin; i < end; ++i) {
+    const uint8_t kind = p.kind[i];
+    double vx, vy, w;
+    if (kind == static_cast<uint8_t>(Kind::Free)) {
+      const double vax = flow.vx(p.y[i]);
+      double ux = p.fx[i] * invDrag, uy = p.fy[i] * invDrag;  // non-affine velocity
+      if (Capped) {
+        const double u = std::sqrt(ux * ux + uy * uy) * dt;
+        if (u > cap) ux *= cap / u, uy *= cap / u;
+      }
+      vx = vax + ux;
+      vy = uy;
+      const double Ri = p.R[i];
+      if (Friction) {
+        double dw = p.tq[i] / rotationalDrag(Ri);
+        if (Capped && std::abs(dw) * Ri * dt > cap) dw = std::copysign(cap / (Ri * dt), dw);
+        w = wa + dw;
+        dvisc += cd * (vx * ux + vy * uy + (4.0 / 3.0) * Ri * Ri * w * dw);
+      } else {
+        w = wa;
+        dvisc += cd * (vx * ux + vy * uy);
+      }
+    } else if (kind == static_cast<uint8_t>(Kind::TopWall)) {
+      vx = topVx, vy = topVy, w = 0;
+    } else {
+      vx = 0, vy = 0, w = 0;
+    }
+    p.vx[i] = vx;
+    p.vy[i] = vy;
+    p.w[i] = w;
+    p.x[i] += vx * dt;
+    p.y[i] += vy * dt;
+    p.theta[i] += w * dt;
+    const double dx = p.x[i] - nl.x0[i] - affineShift * (nl.y0[i] - flow.origin);
+    const double dy = p.y[i] - nl.y0[i];
+    maxDisp2 = std::max(maxDisp2, dx * dx + dy * dy);
+  }
+  out.dvisc = dvisc;
+  out.maxDisp2 = maxDisp2;
+}
+
+template <bool Friction, bool Capped>
+void integrateAll(State& s, const NeighborList& nl, const AffineFlow& flow, double dt, double cap,
+                  int threads, StepRecord& rec) {
+  const int rows = static_cast<int>(nl.rows());
+  std::vector<RowResult> row(rows);
+  const double sinceBuild = s.time + dt - nl.time0;
+#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
+  for (int r = 0; r < rows; ++r)
+    integrateRow<Friction, Capped>(s, nl, flow, dt, cap, sinceBuild, nl.rowStart[r],
+                                   nl.rowStart[r + 1], row[r]);
+  for (const auto& r : row) {
+    rec.D_visc += r.dvisc;
+    rec.maxDisp2 = std::max(rec.maxDisp2, r.maxDisp2);
+  }
+}
+
+}  // namespace
+
+StepRecord OverdampedExplicit::step(State& s, NeighborList& nl, Boundary* boundary,
+                                    const StepInputs& in) {
+  StepRecord rec;
+  rec.gap = s.walls.gap();
+  computeContactForces(s, nl, in.law, in.dt, in.previousValid, rec.previousContacts, in.threads);
+  if (in.sedimentation) applySedimentation(s, *in.sedimentation);
+  AffineFlow flow{in.gammaDot, 0.0};
+  if (boundary) {
+    flow.origin = boundary->affineOrigin(s);
+    rec.walls = boundary->imposeVelocities(s, in.gammaDot);
+    if (in.maxDisplacement > 0) {  // preparation: the wall obeys the same cap
+      double& vy = s.walls.topVy;
+      if (std::abs(vy) * in.dt > in.maxDisplacement)
+        vy = std::copysign(in.maxDisplacement / in.dt, vy);
+    }
+    rec.P_ext = boundary->externalPower(s, rec.walls);
+  }
+  const bool friction = in.law.friction();
+  const bool capped = in.maxDisplacement > 0;
+  if (friction && capped)
+    integrateAll<true, true>(s, nl, flow, in.dt, in.maxDisplacement, in.threads, rec);
+  else if (friction)
+    integrateAll<true, false>(s, nl, flow, in.dt, 0, in.threads, rec);
+  else if (capped)
+    integrateAll<false, true>(s, nl, flow, in.dt, in.maxDisplacement, in.threads, rec);
+  else
+    integrateAll<false, false>(s, nl, flow, in.dt, 0, in.threads, rec);
+  if (boundary) boundary->advance(s, in.dt);
+  s.time += in.dt;
+  ++s.step;
+  return rec;
+}
+
+}  // namespace shearlab

@@ -1,0 +1,50 @@
+// Time integration behind one interface. An integrator performs a whole step: contact forces,
+// external fields, boundary velocities, particle velocities, energies, positions. The
+// overdamped explicit scheme solves force and torque balance for the velocities directly:
+//   V = V^a + F / (eta0 c_d),  omega = omega^a + tau / ((4/3) eta0 c_d R^2).
+#pragma once
+#include "boundaries.h"
+#include "contacts.h"
+#include "drag.h"
+#include "neighbors.h"
+#include "state.h"
+
+namespace shearlab {
+
+// Gravity and a flat frictionless floor at y = 0: preparation only.
+struct Sedimentation {
+  double gravity = 0;  // force per unit disk area, along -y
+  double floorKn = 0;  // stiffness of the floor
+};
+
+struct StepInputs {
+  double dt = 0;
+  double gammaDot = 0;
+  ContactLaw law;
+  const Sedimentation* sedimentation = nullptr;  // only while preparing
+  double maxDisplacement = 0;                    // > 0: cap per step (preparation)
+  bool previousValid = false;                    // stored velocities belong to the last step
+  int threads = 1;
+};
+
+struct StepRecord {
+  ContactPower previousContacts;  // contact power of the step before this one (lagged)
+  WallForces walls;
+  double P_ext = 0;     // power injected by the boundaries
+  double D_visc = 0;    // viscous dissipation, exact form
+  double gap = 0;       // H at the start of the step
+  double maxDisp2 = 0;  // largest squared non-affine displacement since the neighbour build
+};
+
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+  virtual StepRecord step(State& s, NeighborList& nl, Boundary* boundary, const StepInputs& in) = 0;
+};
+
+class OverdampedExplicit final : public Integrator {
+ public:
+  StepRecord step(State& s, NeighborList& nl, Boundary* boundary, const StepInputs& in) override;
+};
+
+}  // namespace shearlab

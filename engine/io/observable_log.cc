@@ -1,0 +1,132 @@
+#include "observable_log.h"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+
+namespace shearlab {
+
+using nlohmann::json;
+
+json sampleToJson(const Sample& s) {
+  json j = json::object();
+  for (const auto& [name, v] : s.fields()) {
+    if (std::string(name) == "step")
+      j[name] = s.step;
+    else if (std::isfinite(v))
+      j[name] = v;
+    else
+      j[name] = nullptr;  // e.g. no bulk disks: no value, not a fake one
+  }
+  return j;
+}
+
+Sample sampleFromJson(const json& j) {
+  Sample s;
+  for (const auto& [name, unused] : Sample{}.fields()) {
+    (void)unused;
+    const auto it = j.find(name);
+    if (it == j.end()) continue;
+    s.set(name, it->is_null() ? NAN : it->get<double>());
+  }
+  return s;
+}
+
+json observableDescriptions() {
+  return {
+      {"step", "shear steps since preparation"},
+      {"time", "time since shear start [eta0/p]"},
+      {"strain", "imposed shear strain gamma_dot t"},
+      {"H", "wall gap y_t - y_b [D] (interval mean)"},
+      {"sigma", "shear stress -F_x(grains->top wall)/L_x [p] (interval mean)"},
+      {"sigma_bottom", "shear stress F_x(grains->bottom wall)/L_x [p] (interval mean)"},
+      {"p", "normal stress F_y(grains->top wall)/L_x [p] (interval mean)"},
+      {"p_bottom", "normal stress -F_y(grains->bottom wall)/L_x [p] (interval mean)"},
+      {"mu", "macroscopic friction sigma/p"},
+      {"J", "viscous number eta0 gamma_dot/p with the measured p"},
+      {"phi", "packing fraction of the bulk slab"},
+      {"L", "non-affine velocity <|V-V^a|^2>^(1/2)/(gamma_dot D), bulk disks"},
+      {"L_T", "mean |u_T| over sliding bulk contacts /(gamma_dot D)"},
+      {"L_R", "<|V_j-V_i|^2>^(1/2)/(gamma_dot D) over bulk contacts"},
+      {"chi", "fraction of bulk contacts that slide (1 when mu_p = 0)"},
+      {"z", "contacts per bulk disk"},
+      {"P_ext", "power injected by the walls [p D^2 / (eta0/p)] (interval mean)"},
+      {"D_visc", "viscous dissipation, exact form (interval mean)"},
+      {"D_slid", "-sum u_T f_T over sliding contacts (interval mean)"},
+      {"D_roll", "-sum u_T f_T over rolling contacts (interval mean)"},
+      {"D_normal", "-sum u_N f_N: rate of elastic energy change (interval mean)"},
+      {"energy_residual", "|P_ext - D_visc - D_slid - D_roll| / P_ext over the interval"},
+      {"overlap_max", "largest overlap h/D"},
+      {"overlap_mean", "mean overlap h/D over contacts"},
+      {"omega_mean", "mean angular velocity of bulk disks [p/eta0] (~ -gamma_dot/2)"},
+      {"contacts", "number of contacts"},
+      {"bulk_disks", "disks in the bulk slab"},
+      {"bulk_contacts", "contacts in the bulk slab"},
+      {"sliding_contacts", "sliding contacts in the bulk slab"},
+  };
+}
+
+ObservableLog ObservableLog::create(const std::string& path, const json& header) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw std::runtime_error("cannot create '" + path + "': " + std::strerror(errno));
+  ObservableLog log(path, f, 0);
+  log.writeLine(header.dump());
+  return log;
+}
+
+ObservableLog ObservableLog::resume(const std::string& path, int64_t bytes) {
+  if (::truncate(path.c_str(), bytes) != 0)
+    throw std::runtime_error("cannot truncate '" + path + "': " + std::strerror(errno));
+  std::FILE* f = std::fopen(path.c_str(), "a");
+  if (!f) throw std::runtime_error("cannot reopen '" + path + "': " + std::strerror(errno));
+  return ObservableLog(path, f, bytes);
+}
+
+ObservableLog::ObservableLog(ObservableLog&& o) noexcept
+    : path_(std::move(o.path_)), f_(o.f_), bytes_(o.bytes_) {
+  o.f_ = nullptr;
+}
+
+ObservableLog::~ObservableLog() {
+  if (f_) std::fclose(f_);
+}
+
+void ObservableLog::writeLine(const std::string& line) {
+  const std::string out = line + "\n";
+  if (std::fwrite(out.data(), 1, out.size(), f_) != out.size() || std::fflush(f_) != 0)
+    throw std::runtime_error("cannot write to '" + path_ + "': " + std::strerror(errno));
+  bytes_ += static_cast<int64_t>(out.size());
+}
+
+void ObservableLog::write(const Sample& s) {
+  writeLine(sampleToJson(s).dump());
+}
+
+LogContents readObservableLog(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error("cannot open '" + path + "'");
+  LogContents out;
+  std::string line;
+  size_t number = 0;
+  while (std::getline(f, line)) {
+    ++number;
+    json j;
+    try {
+      j = json::parse(line);
+    } catch (const json::parse_error& e) {
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": not valid JSON");
+    }
+    if (number == 1)
+      out.header = j;
+    else
+      out.samples.push_back(sampleFromJson(j));
+  }
+  if (number == 0) throw std::runtime_error(path + ": empty log");
+  return out;
+}
+
+}  // namespace shearlab

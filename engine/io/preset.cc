@@ -1,0 +1,176 @@
+#include "preset.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "../binary_io.h"
+#include "../prepare.h"
+#include "../scene_schema.h"
+
+namespace shearlab {
+namespace {
+
+using nlohmann::json;
+
+std::string typeName(const json& v) {
+  if (v.is_number_integer() || v.is_number_unsigned()) return "integer " + v.dump();
+  if (v.is_number()) return "number " + v.dump();
+  if (v.is_string()) return "string " + v.dump();
+  if (v.is_boolean()) return "boolean " + v.dump();
+  if (v.is_null()) return "null";
+  if (v.is_array()) return "an array";
+  return "an object";
+}
+
+// Empty string if `v` is acceptable for `f`, else the reason.
+std::string checkValue(const FieldSpec& f, const json& v) {
+  const std::string expected = "must be " + f.rangeText() + ", got ";
+  switch (f.type) {
+    case FieldType::Integer:
+    case FieldType::Number: {
+      if (!v.is_number()) return expected + typeName(v);
+      const double x = v.get<double>();
+      if (!std::isfinite(x)) return expected + "a non-finite number";
+      if (f.type == FieldType::Integer && x != std::floor(x)) return expected + typeName(v);
+      const bool belowMin = f.minExclusive ? x <= f.min : x < f.min;
+      if (belowMin || x > f.max) return expected + v.dump();
+      return "";
+    }
+    case FieldType::Choice:
+      if (!v.is_string()) return expected + typeName(v);
+      for (const auto& c : f.choices)
+        if (c == v.get<std::string>()) return "";
+      return expected + v.dump();
+    case FieldType::Text:
+      if (!v.is_string()) return expected + typeName(v);
+      return "";
+  }
+  return "";
+}
+
+void setValue(const FieldSpec& f, Scene& s, const json& v) {
+  if (f.type == FieldType::Integer || f.type == FieldType::Number)
+    f.setNumber(s, v.get<double>());
+  else
+    f.setText(s, v.get<std::string>());
+}
+
+[[noreturn]] void report(const std::string& origin, const std::vector<std::string>& problems) {
+  std::ostringstream m;
+  if (problems.size() == 1) {
+    m << origin << ": " << problems.front();
+  } else {
+    m << origin << ": " << problems.size() << " problems:";
+    for (const auto& p : problems) m << "\n  - " << p;
+  }
+  throw PresetError(m.str());
+}
+
+std::vector<std::string> wholeSceneProblems(const Scene& s) {
+  std::vector<std::string> problems = checkSceneConsistency(s);
+  try {
+    checkBuildable(s);
+  } catch (const SceneError& e) {
+    problems.push_back(e.what());
+  }
+  return problems;
+}
+
+}  // namespace
+
+Scene sceneFromJson(const json& j, const std::string& origin, Scene base) {
+  if (!j.is_object())
+    report(origin, {"the preset must be a JSON object {...}, got " + typeName(j)});
+  std::vector<std::string> problems;
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    const FieldSpec* f = findField(it.key());
+    if (!f) {
+      const std::string near = nearestFieldName(it.key());
+      problems.push_back("unknown field '" + it.key() + "'" +
+                         (near.empty() ? std::string(" (see docs/presets.md for the fields)")
+                                       : " (did you mean '" + near + "'?)"));
+      continue;
+    }
+    const std::string why = checkValue(*f, it.value());
+    if (!why.empty()) {
+      problems.push_back("field '" + f->name + "' " + why);
+      continue;
+    }
+    setValue(*f, base, it.value());
+  }
+  if (!problems.empty()) report(origin, problems);
+  problems = wholeSceneProblems(base);
+  if (!problems.empty()) report(origin, problems);
+  return base;
+}
+
+Scene loadPreset(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw PresetError(path + ": cannot open the preset file");
+  json j;
+  try {
+    j = json::parse(f);
+  } catch (const json::parse_error& e) {
+    std::string what = e.what();
+    const auto at = what.find("parse error");
+    throw PresetError(path +
+                      ": not valid JSON: " + (at == std::string::npos ? what : what.substr(at)));
+  }
+  std::string stem = path.substr(path.find_last_of('/') + 1);
+  if (stem.size() > 5 && stem.substr(stem.size() - 5) == ".json") stem.resize(stem.size() - 5);
+  Scene base;
+  base.name = stem;
+  return sceneFromJson(j, path, base);
+}
+
+void applyOverride(Scene& s, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw PresetError("--set " + assignment + ": expected key=value");
+  const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+  json v;
+  try {
+    v = json::parse(text);
+  } catch (const json::parse_error&) {
+    v = text;  // a bare word: a string
+  }
+  json j = json::object();
+  j[key] = v;
+  const std::string name = s.name;
+  s = sceneFromJson(j, "--set " + assignment, s);
+  s.name = name;
+}
+
+json sceneToJson(const Scene& s) {
+  json j = json::object();
+  j["name"] = s.name;
+  for (const auto& f : sceneFields()) {
+    if (f.type == FieldType::Integer)
+      j[f.name] = static_cast<int64_t>(f.getNumber(s));
+    else if (f.type == FieldType::Number)
+      j[f.name] = f.getNumber(s);
+    else
+      j[f.name] = f.getText(s);
+  }
+  return j;
+}
+
+std::string sceneHash(const Scene& s) {
+  json j = json::object();
+  for (const auto& f : sceneFields()) {
+    if (!f.affectsResults) continue;
+    if (f.type == FieldType::Integer || f.type == FieldType::Number)
+      j[f.name] = f.getNumber(s);
+    else
+      j[f.name] = f.getText(s);
+  }
+  const std::string text = j.dump();
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx",
+                static_cast<unsigned long long>(fnv1a64(text.data(), text.size())));
+  return buf;
+}
+
+}  // namespace shearlab

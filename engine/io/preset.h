@@ -1,0 +1,29 @@
+// Presets: JSON scene files validated field by field against the schema (scene_schema.h).
+// Every problem is reported with the file, the field and what is allowed, before any work.
+#pragma once
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "../scene.h"
+
+namespace shearlab {
+
+struct PresetError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Reads, parses and validates a preset file. The scene is named after the file's stem.
+Scene loadPreset(const std::string& path);
+// Validates the fields of `j` on top of `base`; `origin` prefixes messages (a file name).
+Scene sceneFromJson(const nlohmann::json& j, const std::string& origin, Scene base = Scene{});
+// Applies "key=value" (value as JSON; a bare word is taken as a string) with the same checks.
+void applyOverride(Scene& scene, const std::string& assignment);
+
+// Every field, resolved, in schema order (plus "name").
+nlohmann::json sceneToJson(const Scene& scene);
+// Hash of the fields that change results: two runs with the same hash compute the same thing.
+std::string sceneHash(const Scene& scene);
+
+}  // namespace shearlab

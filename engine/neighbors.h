@@ -1,0 +1,62 @@
+// Cell list + Verlet skin neighbour list. Each rebuild sorts the particles into cell order
+// (row-major, one cell row per strip), which keeps pair loops in cache and lets strips of
+// rows be processed in parallel without write conflicts (see contacts.cc). Contact state
+// lives beside the pairs and is carried over every rebuild, so history survives.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "state.h"
+
+namespace shearlab {
+
+// Per-pair contact state of the last step (same index as NeighborList::partner).
+struct PairContacts {
+  std::vector<double> fn;        // normal force; 0 means "not in contact"
+  std::vector<double> nx, ny;    // unit normal from owner i to partner j
+  std::vector<double> xi;        // tangential spring along t = (-ny, nx); friction only
+  std::vector<uint8_t> sliding;  // Coulomb cap reached; friction only
+  void resize(size_t n, bool friction);
+};
+
+class NeighborList {
+ public:
+  // CSR half list in the current particle order: partners j > i of particle i are
+  // partner[start[i] .. start[i+1]), with x image dx = x[j] - x[i] + image * Lx.
+  std::vector<int32_t> start;
+  std::vector<int32_t> partner;
+  std::vector<int8_t> image;
+  PairContacts contact;
+  std::vector<int32_t> rowStart;  // particles of cell row r are [rowStart[r], rowStart[r+1])
+
+  // Reference of the last build for the displacement criterion.
+  std::vector<double> x0, y0;
+  double time0 = 0;
+  double maxContactDistance = 0;  // 2 R_max
+  double skin = 0.3;
+  int64_t builds = 0;
+
+  // Sorts `s.p` into cell order, finds all pairs closer than R_i + R_j + skin (wall-wall
+  // pairs excluded) and carries the contact state of surviving pairs over.
+  void rebuild(State& s, double skinWidth, bool friction);
+  // True once some pair may have come closer than the skin allows since the last build.
+  // maxDisp2: largest squared non-affine displacement since the build (see integrators).
+  bool stale(double maxDisp2, double gammaDot, double time) const;
+  size_t pairCount() const { return partner.size(); }
+  size_t rows() const { return rowStart.empty() ? 0 : rowStart.size() - 1; }
+
+ private:
+  struct Carried {
+    int32_t partner;
+    double fn, nx, ny, xi;
+    uint8_t sliding;
+  };
+  std::vector<int32_t> order_, newOf_, cellOf_, cellStart_, carriedStart_;
+  std::vector<Carried> carried_;
+  void carryOver(const std::vector<int32_t>& oldStart, bool friction);
+};
+
+// Every pair (i < j) closer than R_i + R_j + skin by brute force: the reference for tests.
+std::vector<std::pair<int32_t, int32_t>> bruteForcePairs(const State& s, double skin);
+
+}  // namespace shearlab

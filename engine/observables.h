@@ -1,0 +1,62 @@
+// Per-sample observables of docs/physics.md. Energies and wall stresses are means over every
+// step of the interval since the previous sample; structural and kinematic quantities (phi, L,
+// chi, ...) are taken at the sample's step over the bulk slab (>= bulk_margin from the walls).
+#pragma once
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "contacts.h"
+#include "integrators.h"
+#include "neighbors.h"
+#include "state.h"
+
+namespace shearlab {
+
+// Sums over the steps of one sampling interval.
+struct IntervalSums {
+  int64_t steps = 0;
+  double P_ext = 0, D_visc = 0, topX = 0, topY = 0, bottomX = 0, bottomY = 0, gap = 0;
+  void add(const StepRecord& r);
+};
+
+struct Sample {
+  int64_t step = 0;
+  double time = 0, strain = 0;
+  double H = 0;                        // gap y_t - y_b, interval mean
+  double sigma = 0, sigma_bottom = 0;  // shear stress from the top / bottom wall
+  double p = 0, p_bottom = 0;          // normal stress on the top / bottom wall
+  double mu = 0, J = 0;
+  double phi = 0, L = 0, L_T = 0, L_R = 0, chi = 0, z = 0;
+  double P_ext = 0, D_visc = 0, D_slid = 0, D_roll = 0, D_normal = 0;
+  double energy_residual = 0;  // |P_ext - D_visc - D_slid - D_roll| / P_ext
+  double overlap_max = 0, overlap_mean = 0;
+  double omega_mean = 0;  // mean angular velocity of bulk disks
+  double contacts = 0, bulk_disks = 0, bulk_contacts = 0, sliding_contacts = 0;
+
+  // Every field by its log name, in log order (the JSONL writer and the averages use this).
+  std::vector<std::pair<const char*, double>> fields() const;
+  void set(const std::string& name, double value);
+};
+
+// Names of the observables whose steady-state mean is an rms (block value = sqrt(<x^2>)).
+bool isRmsObservable(const std::string& name);
+
+struct SampleInputs {
+  const State* state;
+  const NeighborList* neighbors;
+  double kn;
+  bool friction;
+  double gammaDot;
+  double dt;
+  double bulkMargin;
+};
+
+Sample measureSample(const SampleInputs& in, const IntervalSums& interval,
+                     const ContactPower& intervalContacts);
+
+// Area of a disk of radius r centred at yc that lies between heights lo and hi.
+double diskAreaInSlab(double yc, double r, double lo, double hi);
+
+}  // namespace shearlab

@@ -1,0 +1,81 @@
+// A validated scene: every physical and protocol parameter of one run, in the units of
+// docs/physics.md (D = 1, eta0 = 1, p = 1). Built from a preset by io/preset.*; the engine
+// only ever sees values that passed validateScene().
+#pragma once
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace shearlab {
+
+enum class SizeDistribution { Uniform, Bidisperse };
+enum class Preparation { Sediment, Direct };
+enum class InitialLayout { Lattice, Random };
+enum class IntegratorKind { OverdampedExplicit };
+enum class BoundaryKind { Walls };
+
+// Drag coefficient of the study: c_d = 3 pi / (1 - phi0), phi0 = 0.76.
+inline constexpr double kPhi0 = 0.76;
+inline constexpr double kDragCoefficient = 3.0 * M_PI / (1.0 - kPhi0);
+inline constexpr double kPressure = 1.0;   // unit of stress
+inline constexpr double kViscosity = 1.0;  // eta0, unit of viscosity
+
+struct Scene {
+  std::string name = "scene";  // preset file stem; not a physical parameter
+  std::string description;
+
+  // Physics
+  int64_t N = 1000;  // free disks; wall grains come on top
+  uint64_t seed = 1;
+  double mu_p = 0.3;
+  double J = 1e-2;      // imposed viscous number = gamma_dot (p = eta0 = 1)
+  double Delta = 1e-3;  // p / k_n
+  double strain = 10.0;
+  double dt_factor = 0.1;  // dt = dt_factor * eta0 c_d / k_n
+
+  // Geometry
+  double aspect = 1.0;  // L_x / H for the auto box
+  double Lx = 0.0;      // 0: from aspect
+  SizeDistribution size_distribution = SizeDistribution::Uniform;
+  double d_min = 0.8, d_max = 1.2;                // uniform diameters (before normalisation)
+  double size_ratio = 1.4, large_fraction = 0.5;  // bidisperse
+  double wall_thickness = 1.0;
+  double wall_drag = 1.0;  // eta_w = wall_drag * eta0 c_d * N_topwall
+  double bulk_margin = 3.0;
+
+  // Preparation
+  Preparation preparation = Preparation::Sediment;
+  InitialLayout initial_layout = InitialLayout::Lattice;
+  double initial_phi = 0.8;             // direct preparation only
+  double sediment_overlap = 0.05;       // gravity expressed as the bottom layer's overlap k_n h
+  double prep_max_displacement = 0.05;  // cap per step while preparing, in D
+
+  // Numerics and sampling
+  IntegratorKind integrator = IntegratorKind::OverdampedExplicit;
+  BoundaryKind boundary = BoundaryKind::Walls;
+  double skin = 0.3;
+  double sample_every = 0.05;    // strain between samples
+  double transient_block = 2.0;  // strain per block when detecting the start-up transient
+  double error_block = 1.0;      // strain per block for error bars
+  double max_overlap = 0.1;      // numerical guard on h / D
+  double checkpoint_seconds = 300.0;
+
+  // Derived
+  double kn() const { return kPressure / Delta; }
+  double kt() const { return 0.5 * kn(); }
+  double gammaDot() const { return J * kPressure / kViscosity; }
+  double dt() const { return dt_factor * kViscosity * kDragCoefficient / kn(); }
+  bool friction() const { return mu_p > 0.0; }
+  int64_t stepsPerStrain() const;
+  int64_t shearSteps() const;
+  int64_t stepsPerSample() const;
+};
+
+// Problems that no single field shows: each message names the fields involved.
+std::vector<std::string> checkSceneConsistency(const Scene& scene);
+
+// Estimated peak memory of a run in bytes, so huge N is refused before allocation.
+double estimatedMemoryBytes(const Scene& scene);
+
+}  // namespace shearlab

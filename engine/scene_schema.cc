@@ -1,0 +1,197 @@
+#include "scene_schema.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <limits>
+#include <type_traits>
+
+namespace shearlab {
+namespace {
+
+std::string formatNumber(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+template <typename Member>
+FieldSpec number(std::string name, Member Scene::*m, std::string unit, std::string description,
+                 double min, double max, bool minExclusive = false) {
+  FieldSpec f;
+  f.name = std::move(name);
+  f.type = std::is_integral_v<Member> ? FieldType::Integer : FieldType::Number;
+  f.unit = std::move(unit);
+  f.description = std::move(description);
+  f.min = min;
+  f.max = max;
+  f.minExclusive = minExclusive;
+  f.getNumber = [m](const Scene& s) { return static_cast<double>(s.*m); };
+  f.setNumber = [m](Scene& s, double v) { s.*m = static_cast<Member>(v); };
+  return f;
+}
+
+template <typename Enum>
+FieldSpec choice(std::string name, Enum Scene::*m, std::vector<std::string> names,
+                 std::string description) {
+  FieldSpec f;
+  f.name = std::move(name);
+  f.type = FieldType::Choice;
+  f.description = std::move(description);
+  f.choices = names;
+  f.getText = [m, names](const Scene& s) { return names.at(static_cast<size_t>(s.*m)); };
+  f.setText = [m, names](Scene& s, const std::string& v) {
+    auto it = std::find(names.begin(), names.end(), v);
+    s.*m = static_cast<Enum>(it - names.begin());
+  };
+  return f;
+}
+
+FieldSpec text(std::string name, std::string Scene::*m, std::string description) {
+  FieldSpec f;
+  f.name = std::move(name);
+  f.type = FieldType::Text;
+  f.description = std::move(description);
+  f.affectsResults = false;
+  f.getText = [m](const Scene& s) { return s.*m; };
+  f.setText = [m](Scene& s, const std::string& v) { s.*m = v; };
+  return f;
+}
+
+FieldSpec noHash(FieldSpec f) {
+  f.affectsResults = false;
+  return f;
+}
+
+std::vector<FieldSpec> makeFields() {
+  return {
+      text("description", &Scene::description, "One line saying what the scene shows."),
+      number("N", &Scene::N, "disks", "Number of free disks (wall grains are extra).", 2, 5e7),
+      number("seed", &Scene::seed, "-", "Random seed for sizes and initial positions.", 0,
+             9007199254740992.0),
+      number("mu_p", &Scene::mu_p, "-",
+             "Particle friction coefficient (Coulomb cap |f_T| <= mu_p f_N). 0 switches "
+             "tangential forces and torques off entirely.",
+             0, 100),
+      number("J", &Scene::J, "-", "Imposed viscous number eta0 gamma_dot / p (= gamma_dot here).",
+             0, 10, true),
+      number("Delta", &Scene::Delta, "-", "Stiffness as relative deformation p / k_n.", 1e-6, 0.1),
+      number("strain", &Scene::strain, "-", "Total shear strain after preparation.", 0, 1e6, true),
+      number("dt_factor", &Scene::dt_factor, "-",
+             "Time step in units of the contact time: dt = dt_factor eta0 c_d / k_n.", 0, 1.0,
+             true),
+      number("aspect", &Scene::aspect, "-", "Box shape L_x / H when Lx is 0.", 0.05, 20),
+      number("Lx", &Scene::Lx, "D", "Periodic box width; 0 means from N and aspect.", 0, 1e6),
+      choice("size_distribution", &Scene::size_distribution, {"uniform", "bidisperse"},
+             "Disk diameters: uniform in [d_min, d_max] or two sizes."),
+      number("d_min", &Scene::d_min, "D", "Smallest diameter (uniform; rescaled to mean D = 1).",
+             0.05, 10, true),
+      number("d_max", &Scene::d_max, "D", "Largest diameter (uniform; rescaled to mean D = 1).",
+             0.05, 10, true),
+      number("size_ratio", &Scene::size_ratio, "-", "Large / small diameter (bidisperse).", 1, 10),
+      number("large_fraction", &Scene::large_fraction, "-",
+             "Number fraction of large disks (bidisperse).", 0, 1),
+      number("wall_thickness", &Scene::wall_thickness, "D",
+             "Thickness of each rough wall's strip of frozen grains.", 0.5, 5),
+      number("wall_drag", &Scene::wall_drag, "-",
+             "Top wall drag eta_w in units of eta0 c_d N_topwall.", 1e-3, 1e3),
+      number("bulk_margin", &Scene::bulk_margin, "D",
+             "Bulk statistics use disks at least this far from the wall surfaces.", 0, 1e3),
+      choice("preparation", &Scene::preparation, {"sediment", "direct"},
+             "sediment: settle under gravity onto a floor, then build walls (the study's "
+             "protocol); direct: place disks at initial_phi and relax the overlaps."),
+      choice("initial_layout", &Scene::initial_layout, {"lattice", "random"},
+             "Initial placement for direct preparation: jittered lattice or uniform random."),
+      number("initial_phi", &Scene::initial_phi, "-",
+             "Packing fraction of the direct start (overlaps allowed).", 0.05, 0.95),
+      number("sediment_overlap", &Scene::sediment_overlap, "D",
+             "Gravity during sedimentation, as the overlap it would cause at the bottom.", 1e-4,
+             0.2),
+      number("prep_max_displacement", &Scene::prep_max_displacement, "D",
+             "Cap on any disk's displacement per step while preparing.", 1e-4, 0.5),
+      choice("integrator", &Scene::integrator, {"overdamped_explicit"}, "Time integration scheme."),
+      choice("boundary", &Scene::boundary, {"walls"},
+             "Boundary conditions: rough walls at imposed shear rate and pressure."),
+      number("skin", &Scene::skin, "D",
+             "Verlet skin of the neighbour list (speed only; results do not depend on it).", 0.01,
+             2, false),
+      number("sample_every", &Scene::sample_every, "-", "Strain between logged samples.", 0, 1e3,
+             true),
+      number("transient_block", &Scene::transient_block, "-",
+             "Block length (strain) for detecting the end of the start-up transient.", 0, 1e4,
+             true),
+      number("error_block", &Scene::error_block, "-",
+             "Block length (strain) for the error bars of steady-state means.", 0, 1e4, true),
+      number("max_overlap", &Scene::max_overlap, "D",
+             "The run stops with a diagnosis if any overlap h / D exceeds this.", 1e-6, 1),
+      noHash(number("checkpoint_seconds", &Scene::checkpoint_seconds, "s",
+                    "Wall-clock seconds between checkpoints.", 1, 1e7)),
+  };
+}
+
+size_t editDistance(const std::string& a, const std::string& b) {
+  std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    cur[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const bool same = std::tolower(a[i - 1]) == std::tolower(b[j - 1]);
+      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (same ? 0 : 1)});
+    }
+    std::swap(prev, cur);
+  }
+  return prev[b.size()];
+}
+
+}  // namespace
+
+std::string FieldSpec::rangeText() const {
+  switch (type) {
+    case FieldType::Integer:
+      return "an integer in [" + formatNumber(min) + ", " + formatNumber(max) + "]";
+    case FieldType::Number:
+      return std::string("a number in ") + (minExclusive ? "(" : "[") + formatNumber(min) + ", " +
+             formatNumber(max) + "]";
+    case FieldType::Text:
+      return "a string";
+    case FieldType::Choice: {
+      std::string s = "one of";
+      for (size_t i = 0; i < choices.size(); ++i) s += (i ? ", \"" : " \"") + choices[i] + "\"";
+      return s;
+    }
+  }
+  return "";
+}
+
+std::string FieldSpec::valueText(const Scene& s) const {
+  if (type == FieldType::Integer || type == FieldType::Number) return formatNumber(getNumber(s));
+  return "\"" + getText(s) + "\"";
+}
+
+std::string FieldSpec::defaultText() const {
+  return valueText(Scene{});
+}
+
+const std::vector<FieldSpec>& sceneFields() {
+  static const std::vector<FieldSpec> fields = makeFields();
+  return fields;
+}
+
+const FieldSpec* findField(const std::string& name) {
+  for (const auto& f : sceneFields())
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+std::string nearestFieldName(const std::string& name) {
+  std::string best;
+  size_t bestDistance = std::numeric_limits<size_t>::max();
+  for (const auto& f : sceneFields()) {
+    const size_t d = editDistance(name, f.name);
+    if (d < bestDistance) bestDistance = d, best = f.name;
+  }
+  const size_t allowed = std::max<size_t>(2, name.size() / 2);
+  return bestDistance <= allowed ? best : "";
+}
+
+}  // namespace shearlab

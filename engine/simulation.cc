@@ -1,0 +1,458 @@
+#include "simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "prepare.h"
+#include "rng.h"
+
+namespace shearlab {
+namespace {
+ContactPower minus(ContactPower a, const ContactPower& b) {
+  a.normal -= b.normal, a.sliding -= b.sliding, a.rolling -= b.rolling;
+  return a;
+}
+constexpr int64_t kPrepCheckEvery = 100;
+}  // namespace
+
+const char* phaseName(Phase p) {
+  switch (p) {
+    case Phase::Sediment:
+      return "sediment";
+    case Phase::Relax:
+      return "relax";
+    case Phase::Shear:
+      return "shear";
+    case Phase::Done:
+      return "done";
+  }
+  return "?";
+}
+
+Simulation::Simulation(const Scene& scene, int threads, RestoreTag)
+    : scene_(scene), threads_(std::max(1, threads)) {}
+
+Simulation::Simulation(const Scene& scene, int threads) : Simulation(scene, threads, RestoreTag{}) {
+  checkBuildable(scene_);
+  Rng rng(scene_.seed);
+  if (scene_.preparation == Preparation::Sediment) {
+    law_ = ContactLaw{scene_.kn(), scene_.kt(), scene_.mu_p};  // a pile of the scene's grains
+    placeForSedimentation(state_, scene_, rng);
+    sedimentation_ = Sedimentation{sedimentationGravity(scene_, state_), scene_.kn()};
+    // Speed of an isolated mean disk falling: the scale for "at rest".
+    settleSpeed_ = sedimentation_.gravity * M_PI * 0.25 / translationalDrag();
+    phase_ = Phase::Sediment;
+  } else {
+    law_ = ContactLaw{scene_.kn(), scene_.kt(), 0.0};  // overlaps relax fastest without friction
+    placeDirect(state_, scene_, rng);
+    finishWalls(state_, scene_);
+    walls_ = std::make_unique<RoughWalls>(kPressure);
+    phase_ = Phase::Relax;
+  }
+  rebuildNeighbors();
+}
+
+void Simulation::rebuildNeighbors() {
+  neighbors_.rebuild(state_, scene_.skin, law_.friction());
+  if (walls_) walls_->reindex(state_);
+  maxDisp2_ = 0;
+}
+
+double Simulation::maxFreeSpeed() const {
+  double v2 = 0;
+  const Particles& p = state_.p;
+  for (size_t i = 0; i < p.size(); ++i)
+    if (p.isFree(i)) v2 = std::max(v2, p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i]);
+  return std::sqrt(v2);
+}
+
+double Simulation::rmsFreeSpeed() const {
+  double v2 = 0;
+  size_t n = 0;
+  const Particles& p = state_.p;
+  for (size_t i = 0; i < p.size(); ++i)
+    if (p.isFree(i)) v2 += p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i], ++n;
+  return n ? std::sqrt(v2 / n) : 0.0;
+}
+
+double Simulation::maxOverlap() const {
+  double fn = 0;
+  for (double f : neighbors_.contact.fn) fn = std::max(fn, f);
+  return fn / law_.kn;
+}
+
+void Simulation::step() {
+  if (phase_ == Phase::Done) return;
+  if (phase_ == Phase::Shear)
+    stepShear();
+  else
+    stepPreparation();
+}
+
+void Simulation::stepPreparation() {
+  if (neighbors_.stale(maxDisp2_, 0.0, state_.time)) rebuildNeighbors();
+  StepInputs in;
+  in.dt = scene_.dt();
+  in.law = law_;
+  in.sedimentation = phase_ == Phase::Sediment ? &sedimentation_ : nullptr;
+  in.maxDisplacement = scene_.prep_max_displacement;
+  in.previousValid = previousValid_;
+  in.threads = threads_;
+  last_ = integrator_.step(state_, neighbors_, walls_.get(), in);
+  previousValid_ = true;
+  maxDisp2_ = last_.maxDisp2;
+  ++prepSteps_;
+  if (++phaseSteps_ % kPrepCheckEvery != 0) return;
+
+  // Budget: generous multiples of the time to fall / relax across the box.
+  const int64_t budget = 200000 + 50 * static_cast<int64_t>(state_.p.size());
+  if (phase_ == Phase::Sediment) {
+    const bool settled = phaseSteps_ >= 1000 && rmsFreeSpeed() < 0.01 * settleSpeed_;
+    if (!settled && phaseSteps_ < budget) return;
+    if (!settled) {
+      std::ostringstream m;
+      m << "sedimentation stopped after " << phaseSteps_ << " steps before coming to rest (rms "
+        << "speed " << rmsFreeSpeed() / settleSpeed_ << " of the free-fall speed)";
+      warnings_.push_back(m.str());
+    }
+    buildWallsFromSediment(state_, scene_);
+    finishWalls(state_, scene_);
+    walls_ = std::make_unique<RoughWalls>(kPressure);
+    neighbors_ = NeighborList{};  // the particle set changed: contacts start afresh
+    previousValid_ = false;
+    rebuildNeighbors();
+    phase_ = Phase::Relax;  // gravity off: the pile unloads against the top wall's pressure
+    phaseSteps_ = 0;
+  } else {
+    const bool relaxed = maxOverlap() <= 20 * scene_.Delta;
+    if (!relaxed && phaseSteps_ < budget) return;
+    if (!relaxed) {
+      std::ostringstream m;
+      m << "overlap relaxation stopped after " << phaseSteps_ << " steps with max overlap "
+        << maxOverlap();
+      warnings_.push_back(m.str());
+    }
+    startShear();
+  }
+}
+
+void Simulation::finishPreparation() {
+  while (phase_ == Phase::Sediment || phase_ == Phase::Relax) step();
+}
+
+void Simulation::startShear() {
+  // The contacts of the prepared packing carry over (tangential springs only if friction was
+  // already on); its last velocities advance them once more, but their power belongs to the
+  // preparation, so the first shear step does not count it.
+  state_.time = 0;
+  state_.step = 0;
+  state_.strain = 0;
+  stepsPerSample_ = scene_.stepsPerSample();
+  endStep_ = scene_.shearSteps();
+  law_ = ContactLaw{scene_.kn(), scene_.kt(), scene_.mu_p};
+  rebuildNeighbors();
+  countLagged_ = false;
+  contactsLagged_ = contactsAtSample_ = ContactPower{};
+  interval_ = IntervalSums{};
+  lastSampleStep_ = 0;
+  phase_ = Phase::Shear;
+}
+
+void Simulation::stepShear() {
+  const double gd = scene_.gammaDot();
+  if (neighbors_.stale(maxDisp2_, gd, state_.time)) rebuildNeighbors();
+  StepInputs in;
+  in.dt = scene_.dt();
+  in.gammaDot = gd;
+  in.law = law_;
+  in.previousValid = previousValid_;
+  in.threads = threads_;
+  last_ = integrator_.step(state_, neighbors_, walls_.get(), in);
+  previousValid_ = true;
+  maxDisp2_ = last_.maxDisp2;
+  if (countLagged_) contactsLagged_ += last_.previousContacts;
+  countLagged_ = true;
+  interval_.add(last_);
+  state_.strain += gd * in.dt;
+  if (state_.step >= endStep_) phase_ = Phase::Done;
+}
+
+bool Simulation::sampleDue() const {
+  if (phase_ != Phase::Shear && phase_ != Phase::Done) return false;
+  return interval_.steps > 0 && state_.step - lastSampleStep_ >= stepsPerSample_;
+}
+
+const Sample& Simulation::takeSample() {
+  ContactPower exact = contactsLagged_;
+  exact += lastStepContactPower();
+  SampleInputs in{&state_,           &neighbors_, law_.kn,           law_.friction(),
+                  scene_.gammaDot(), scene_.dt(), scene_.bulk_margin};
+  samples_.push_back(measureSample(in, interval_, minus(exact, contactsAtSample_)));
+  contactsAtSample_ = exact;
+  interval_ = IntervalSums{};
+  lastSampleStep_ = state_.step;
+  return samples_.back();
+}
+
+void Simulation::advance(int64_t steps) {
+  for (int64_t k = 0; k < steps && !done(); ++k) {
+    step();
+    if (sampleDue()) takeSample();
+  }
+}
+
+double Simulation::shearProgress() const {
+  if (phase_ == Phase::Done) return 1.0;
+  if (phase_ != Phase::Shear) return 0.0;
+  return static_cast<double>(state_.step) / static_cast<double>(std::max<int64_t>(1, endStep_));
+}
+
+std::string Simulation::status() const {
+  std::ostringstream m;
+  m.precision(3);
+  if (phase_ == Phase::Sediment)
+    m << "sedimenting: step " << phaseSteps_ << ", rms speed " << rmsFreeSpeed() / settleSpeed_
+      << " of free fall (rest below 0.01)";
+  else if (phase_ == Phase::Relax)
+    m << "relaxing overlaps: step " << phaseSteps_ << ", max overlap " << maxOverlap();
+  else
+    m << "strain " << strain() << " / " << scene_.strain;
+  return m.str();
+}
+
+std::shared_ptr<const Snapshot> Simulation::snapshot() const {
+  auto snap = std::make_shared<Snapshot>();
+  const Particles& p = state_.p;
+  const size_t n = p.size();
+  snap->scene = scene_.name;
+  snap->phase = phase_;
+  snap->step = state_.step;
+  snap->time = state_.time;
+  snap->strain = strain();
+  snap->gammaDot = phase_ == Phase::Shear || phase_ == Phase::Done ? scene_.gammaDot() : 0.0;
+  snap->mu_p = law_.mu;
+  snap->Lx = state_.Lx;
+  snap->yBottom = state_.walls.yBottom;
+  snap->yTop = state_.walls.yTop;
+  snap->topShift = state_.walls.topShift;
+  snap->bulkLo = state_.walls.yBottom + state_.walls.surfaceBottom + scene_.bulk_margin;
+  snap->bulkHi = state_.walls.yTop + state_.walls.surfaceTop - scene_.bulk_margin;
+  for (auto* a : {&snap->x, &snap->y, &snap->R, &snap->vx, &snap->vy, &snap->w, &snap->theta})
+    a->resize(n);
+  snap->kind.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const size_t k = static_cast<size_t>(p.id[i]);
+    snap->x[k] = p.x[i] - state_.Lx * std::floor(p.x[i] / state_.Lx);
+    snap->y[k] = p.y[i];
+    snap->R[k] = p.R[i];
+    snap->vx[k] = p.vx[i];
+    snap->vy[k] = p.vy[i];
+    snap->w[k] = p.w[i];
+    snap->theta[k] = p.theta[i];
+    snap->kind[k] = p.kind[i];
+  }
+  const auto& c = neighbors_.contact;
+  const bool friction = !c.xi.empty();
+  for (size_t i = 0; i + 1 < neighbors_.start.size(); ++i)
+    for (int32_t k = neighbors_.start[i]; k < neighbors_.start[i + 1]; ++k) {
+      if (c.fn[k] <= 0) continue;
+      snap->contacts.push_back({p.id[i], p.id[neighbors_.partner[k]], c.fn[k],
+                                friction ? -law_.kt * c.xi[k] : 0.0, c.nx[k], c.ny[k],
+                                friction ? c.sliding[k] != 0 : true});
+    }
+  if (!samples_.empty()) snap->latest = samples_.back();
+  return snap;
+}
+
+void Simulation::changeParameters(const Scene& next) {
+  std::vector<std::string> fixed;
+  auto same = [&](bool equal, const char* name) {
+    if (!equal) fixed.push_back(name);
+  };
+  same(next.N == scene_.N, "N");
+  same(next.seed == scene_.seed, "seed");
+  same(next.aspect == scene_.aspect && next.Lx == scene_.Lx, "aspect/Lx");
+  same(next.size_distribution == scene_.size_distribution && next.d_min == scene_.d_min &&
+           next.d_max == scene_.d_max && next.size_ratio == scene_.size_ratio &&
+           next.large_fraction == scene_.large_fraction,
+       "size distribution");
+  same(next.wall_thickness == scene_.wall_thickness, "wall_thickness");
+  same(next.preparation == scene_.preparation && next.initial_layout == scene_.initial_layout &&
+           next.initial_phi == scene_.initial_phi &&
+           next.sediment_overlap == scene_.sediment_overlap,
+       "preparation");
+  same(next.integrator == scene_.integrator && next.boundary == scene_.boundary,
+       "integrator/boundary");
+  if (!fixed.empty()) {
+    std::string m = "cannot change a running simulation's";
+    for (const auto& f : fixed) m += " " + f;
+    throw std::invalid_argument(m + ": start a new run instead");
+  }
+  const double remaining = next.strain - state_.strain;
+  scene_ = next;
+  if (walls_)
+    state_.walls.drag =
+        RoughWalls::topWallDrag(scene_.wall_drag, state_.p.countKind(Kind::TopWall));
+  if (phase_ == Phase::Shear || phase_ == Phase::Done) {
+    law_ = ContactLaw{scene_.kn(), scene_.kt(), scene_.mu_p};
+    stepsPerSample_ = scene_.stepsPerSample();
+    endStep_ = state_.step +
+               std::max<int64_t>(0, std::llround(remaining / (scene_.gammaDot() * scene_.dt())));
+    phase_ = state_.step >= endStep_ ? Phase::Done : Phase::Shear;
+  } else if (law_.friction()) {
+    law_ = ContactLaw{scene_.kn(), scene_.kt(), scene_.mu_p};
+  }
+  // The rebuild criterion assumed the old shear rate; the friction switch needs the state.
+  rebuildNeighbors();
+}
+
+// ---- checkpoint state ---------------------------------------------------------------------
+
+namespace {
+constexpr uint32_t kStateFormat = 1;
+
+void putParticles(BinaryWriter& o, const Particles& p) {
+  for (auto* a : {&p.x, &p.y, &p.R, &p.vx, &p.vy, &p.w, &p.theta, &p.fx, &p.fy, &p.tq}) o.put(*a);
+  o.put(p.kind);
+  o.put(p.id);
+}
+void getParticles(BinaryReader& in, Particles& p) {
+  for (auto* a : {&p.x, &p.y, &p.R, &p.vx, &p.vy, &p.w, &p.theta, &p.fx, &p.fy, &p.tq}) in.get(*a);
+  in.get(p.kind);
+  in.get(p.id);
+  const size_t n = p.x.size();
+  for (auto* a : {&p.y, &p.R, &p.vx, &p.vy, &p.w, &p.theta, &p.fx, &p.fy, &p.tq})
+    if (a->size() != n) throw CheckpointError("checkpoint particle arrays disagree in length");
+  if (p.kind.size() != n || p.id.size() != n)
+    throw CheckpointError("checkpoint particle arrays disagree in length");
+}
+}  // namespace
+
+void Simulation::save(BinaryWriter& o) const {
+  o.put(kStateFormat);
+  o.put(static_cast<uint8_t>(phase_));
+  putParticles(o, state_.p);
+  o.put(state_.Lx);
+  o.put(state_.time);
+  o.put(state_.step);
+  o.put(state_.walls);
+  o.put(state_.nFree);
+  const NeighborList& nl = neighbors_;
+  o.put(nl.start);
+  o.put(nl.partner);
+  o.put(nl.image);
+  o.put(nl.contact.fn);
+  o.put(nl.contact.nx);
+  o.put(nl.contact.ny);
+  o.put(nl.contact.xi);
+  o.put(nl.contact.sliding);
+  o.put(nl.rowStart);
+  o.put(nl.x0);
+  o.put(nl.y0);
+  o.put(nl.time0);
+  o.put(nl.maxContactDistance);
+  o.put(nl.skin);
+  o.put(nl.builds);
+  o.put(law_);
+  o.put(static_cast<uint8_t>(walls_ != nullptr));
+  o.put(sedimentation_);
+  o.put(static_cast<uint8_t>(previousValid_));
+  o.put(static_cast<uint8_t>(countLagged_));
+  o.put(maxDisp2_);
+  o.put(last_);
+  o.put(prepSteps_);
+  o.put(phaseSteps_);
+  o.put(settleSpeed_);
+  o.put(contactsLagged_);
+  o.put(contactsAtSample_);
+  o.put(interval_);
+  o.put(lastSampleStep_);
+  o.put(stepsPerSample_);
+  o.put(endStep_);
+  o.put(samples_);
+  o.put<uint64_t>(warnings_.size());
+  for (const auto& w : warnings_) o.put(w);
+}
+
+void Simulation::load(BinaryReader& in) {
+  if (in.read<uint32_t>() != kStateFormat) throw CheckpointError("unknown checkpoint state format");
+  const uint8_t phase = in.read<uint8_t>();
+  if (phase > static_cast<uint8_t>(Phase::Done)) throw CheckpointError("corrupt checkpoint phase");
+  phase_ = static_cast<Phase>(phase);
+  getParticles(in, state_.p);
+  in.get(state_.Lx);
+  in.get(state_.time);
+  in.get(state_.step);
+  in.get(state_.walls);
+  in.get(state_.nFree);
+  NeighborList& nl = neighbors_;
+  in.get(nl.start);
+  in.get(nl.partner);
+  in.get(nl.image);
+  in.get(nl.contact.fn);
+  in.get(nl.contact.nx);
+  in.get(nl.contact.ny);
+  in.get(nl.contact.xi);
+  in.get(nl.contact.sliding);
+  in.get(nl.rowStart);
+  in.get(nl.x0);
+  in.get(nl.y0);
+  in.get(nl.time0);
+  in.get(nl.maxContactDistance);
+  in.get(nl.skin);
+  in.get(nl.builds);
+  in.get(law_);
+  const bool hasWalls = in.read<uint8_t>() != 0;
+  in.get(sedimentation_);
+  previousValid_ = in.read<uint8_t>() != 0;
+  countLagged_ = in.read<uint8_t>() != 0;
+  in.get(maxDisp2_);
+  in.get(last_);
+  in.get(prepSteps_);
+  in.get(phaseSteps_);
+  in.get(settleSpeed_);
+  in.get(contactsLagged_);
+  in.get(contactsAtSample_);
+  in.get(interval_);
+  in.get(lastSampleStep_);
+  in.get(stepsPerSample_);
+  in.get(endStep_);
+  in.get(samples_);
+  const uint64_t nw = in.read<uint64_t>();
+  if (nw > 1000) throw CheckpointError("corrupt checkpoint warnings");
+  warnings_.resize(nw);
+  for (auto& w : warnings_) in.get(w);
+  if (!in.atEnd()) throw CheckpointError("checkpoint has trailing data");
+
+  // Cross-checks: indices must stay inside the arrays they address.
+  const size_t n = state_.p.size(), pairs = nl.partner.size();
+  bool ok = nl.start.size() == n + 1 && nl.image.size() == pairs && nl.contact.fn.size() == pairs &&
+            nl.contact.nx.size() == pairs && nl.contact.ny.size() == pairs && nl.x0.size() == n &&
+            nl.y0.size() == n && !nl.rowStart.empty() &&
+            (nl.contact.xi.empty() || nl.contact.xi.size() == pairs) &&
+            nl.contact.sliding.size() == nl.contact.xi.size() &&
+            law_.friction() == !nl.contact.xi.empty();
+  for (size_t i = 0; ok && i < n; ++i) ok = nl.start[i] <= nl.start[i + 1];
+  ok = ok && nl.start.front() == 0 && static_cast<size_t>(nl.start.back()) == pairs;
+  for (size_t k = 0; ok && k < pairs; ++k)
+    ok = nl.partner[k] >= 0 && static_cast<size_t>(nl.partner[k]) < n;
+  for (size_t r = 0; ok && r + 1 < nl.rowStart.size(); ++r)
+    ok = nl.rowStart[r] <= nl.rowStart[r + 1];
+  ok = ok && nl.rowStart.front() == 0 && static_cast<size_t>(nl.rowStart.back()) == n;
+  for (size_t i = 0; ok && i < n; ++i)
+    ok = state_.p.kind[i] <= 2 && state_.p.id[i] >= 0 && static_cast<size_t>(state_.p.id[i]) < n;
+  if (!ok) throw CheckpointError("checkpoint state is inconsistent");
+  if (hasWalls) {
+    walls_ = std::make_unique<RoughWalls>(kPressure);
+    walls_->reindex(state_);
+  }
+}
+
+std::unique_ptr<Simulation> Simulation::restore(const Scene& scene, BinaryReader& in, int threads) {
+  std::unique_ptr<Simulation> sim(new Simulation(scene, threads, RestoreTag{}));
+  sim->load(in);
+  return sim;
+}
+
+}  // namespace shearlab

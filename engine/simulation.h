@@ -1,0 +1,105 @@
+// The engine's one entry point: owns the state and the modules the scene switches on, steps
+// through preparation and shear, measures samples and publishes snapshots. The CLI, the GUI,
+// tests and benchmarks all drive this class; none re-implements a step.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "binary_io.h"
+#include "boundaries.h"
+#include "contacts.h"
+#include "integrators.h"
+#include "neighbors.h"
+#include "observables.h"
+#include "scene.h"
+#include "snapshot.h"
+#include "state.h"
+
+namespace shearlab {
+
+class Simulation {
+ public:
+  explicit Simulation(const Scene& scene, int threads = 1);
+  // A simulation saved by save(), for the same scene.
+  static std::unique_ptr<Simulation> restore(const Scene& scene, BinaryReader& in, int threads);
+
+  void step();  // one step of the current phase; phase changes happen inside
+  Phase phase() const { return phase_; }
+  bool done() const { return phase_ == Phase::Done; }
+
+  // True right after a step that closes a sampling interval of the shear.
+  bool sampleDue() const;
+  const Sample& takeSample();
+  const std::vector<Sample>& samples() const { return samples_; }
+
+  const Scene& scene() const { return scene_; }
+  const State& state() const { return state_; }
+  const NeighborList& neighbors() const { return neighbors_; }
+  const ContactLaw& contactLaw() const { return law_; }
+  const StepRecord& lastStep() const { return last_; }
+  // Contact power of the last step (from the stored contacts and velocities).
+  ContactPower lastStepContactPower() const { return storedContactPower(state_, neighbors_, law_); }
+  double strain() const { return state_.strain; }
+  double dt() const { return scene_.dt(); }
+  int64_t shearSteps() const { return endStep_; }  // the shear ends after this step
+  int64_t prepSteps() const { return prepSteps_; }
+  double shearProgress() const;
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  std::string status() const;  // one line for progress output
+
+  std::shared_ptr<const Snapshot> snapshot() const;
+  int threads() const { return threads_; }
+  void setThreads(int threads) { threads_ = threads < 1 ? 1 : threads; }
+
+  void save(BinaryWriter& out) const;
+
+  // Changes parameters of a running simulation (between two steps): J, mu_p, Delta,
+  // dt_factor, wall_drag, strain, sampling and guard settings. Fields that define the
+  // particles or the geometry cannot change: std::invalid_argument names them.
+  void changeParameters(const Scene& next);
+
+  // For tests: run n steps of whatever phase is current (samples are taken when due).
+  void advance(int64_t steps);
+  // Skip ahead: finish preparation now.
+  void finishPreparation();
+
+ private:
+  struct RestoreTag {};
+  Simulation(const Scene& scene, int threads, RestoreTag);
+  void load(BinaryReader& in);
+  void stepPreparation();
+  void stepShear();
+  void startShear();
+  void rebuildNeighbors();
+  double maxFreeSpeed() const;
+  double rmsFreeSpeed() const;
+  double maxOverlap() const;
+
+  Scene scene_;
+  int threads_ = 1;
+  Phase phase_ = Phase::Sediment;
+  State state_;
+  NeighborList neighbors_;
+  ContactLaw law_;
+  std::unique_ptr<RoughWalls> walls_;
+  OverdampedExplicit integrator_;
+  Sedimentation sedimentation_;
+  bool previousValid_ = false;  // stored velocities belong to the previous step
+  bool countLagged_ = false;    // the previous step's contact power belongs to the shear
+  double maxDisp2_ = 0;
+  StepRecord last_;
+  int64_t prepSteps_ = 0;   // all preparation steps
+  int64_t phaseSteps_ = 0;  // steps in the current preparation phase
+  double settleSpeed_ = 0;
+  ContactPower contactsLagged_;    // sum of lagged contact powers over the shear
+  ContactPower contactsAtSample_;  // exact contact-power total at the last sample
+  IntervalSums interval_;
+  int64_t lastSampleStep_ = 0;
+  int64_t stepsPerSample_ = 1;
+  int64_t endStep_ = 0;
+  std::vector<Sample> samples_;
+  std::vector<std::string> warnings_;
+};
+
+}  // namespace shearlab

@@ -1,0 +1,15 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_executable(shearlab_tests
+  test_contacts.cc
+  test_energy.cc
+  test_neighbors.cc
+  test_steady_state.cc
+  test_walls.cc
+)
+target_link_libraries(shearlab_tests PRIVATE shearlab_cli GTest::gtest GTest::gtest_main)
+target_compile_definitions(shearlab_tests PRIVATE
+  SHEARLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  SHEARLAB_BINARY="$<TARGET_FILE:shearlab>")
+gtest_discover_tests(shearlab_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

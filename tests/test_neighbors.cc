@@ -1,0 +1,122 @@
+// The cell list finds exactly the pairs a brute-force search finds, in random periodic
+// configurations, and contact state survives rebuilds (with the particle reordering).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include "engine/neighbors.h"
+#include "engine/rng.h"
+
+namespace shearlab {
+namespace {
+
+State randomState(size_t n, double Lx, double H, uint64_t seed, double rMin, double rMax) {
+  State s;
+  s.Lx = Lx;
+  Rng rng(seed);
+  s.p.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    s.p.x[i] = rng.uniform(0, Lx);
+    s.p.y[i] = rng.uniform(0, H);
+    s.p.R[i] = rng.uniform(rMin, rMax);
+    s.p.id[i] = static_cast<int32_t>(i);
+    const double u = rng.uniform();
+    s.p.kind[i] = static_cast<uint8_t>(u < 0.1   ? Kind::BottomWall
+                                       : u < 0.2 ? Kind::TopWall
+                                                 : Kind::Free);
+  }
+  return s;
+}
+
+std::set<std::pair<int32_t, int32_t>> idPairs(const State& s, const NeighborList& nl) {
+  std::set<std::pair<int32_t, int32_t>> out;
+  for (size_t i = 0; i + 1 < nl.start.size(); ++i)
+    for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
+      const int32_t a = s.p.id[i], b = s.p.id[nl.partner[k]];
+      out.insert({std::min(a, b), std::max(a, b)});
+    }
+  return out;
+}
+
+std::set<std::pair<int32_t, int32_t>> bruteIdPairs(const State& s, double skin) {
+  std::set<std::pair<int32_t, int32_t>> out;
+  for (const auto& [i, j] : bruteForcePairs(s, skin)) {
+    const int32_t a = s.p.id[i], b = s.p.id[j];
+    out.insert({std::min(a, b), std::max(a, b)});
+  }
+  return out;
+}
+
+TEST(NeighborList, EqualsBruteForceOnRandomPeriodicConfigurations) {
+  struct Case {
+    size_t n;
+    double Lx, H, rMin, rMax, skin;
+  };
+  const Case cases[] = {{500, 20, 20, 0.4, 0.6, 0.3},
+                        {800, 12.5, 40, 0.4, 0.6, 0.1},
+                        {300, 3.1, 60, 0.4, 0.6, 0.3},   // fewer than three cell columns
+                        {600, 25, 25, 0.25, 0.75, 0.5},  // 1:3 size ratio
+                        {50, 7, 7, 0.4, 0.6, 1.0}};
+  uint64_t seed = 1;
+  for (const auto& c : cases) {
+    State s = randomState(c.n, c.Lx, c.H, seed++, c.rMin, c.rMax);
+    NeighborList nl;
+    nl.rebuild(s, c.skin, true);
+    const auto got = idPairs(s, nl);
+    EXPECT_EQ(got.size(), nl.pairCount()) << "a pair is listed twice";
+    EXPECT_EQ(got, bruteIdPairs(s, c.skin)) << "n=" << c.n << " Lx=" << c.Lx;
+  }
+}
+
+TEST(NeighborList, PairsPointForwardAndStayInsideTheirStrip) {
+  State s = randomState(700, 18, 30, 11, 0.4, 0.6);
+  NeighborList nl;
+  nl.rebuild(s, 0.3, false);
+  // Each pair's partner comes later and lies in the owner's cell row or the next one: the
+  // property that lets even and odd rows run in parallel without write conflicts.
+  for (size_t r = 0; r < nl.rows(); ++r)
+    for (int32_t i = nl.rowStart[r]; i < nl.rowStart[r + 1]; ++i)
+      for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
+        const int32_t j = nl.partner[k];
+        EXPECT_GT(j, i);
+        const int32_t rowEnd = nl.rowStart[std::min(r + 2, nl.rows())];
+        EXPECT_LT(j, rowEnd);
+      }
+}
+
+TEST(NeighborList, ContactStateSurvivesRebuildAndReordering) {
+  State s = randomState(400, 15, 15, 5, 0.4, 0.6);
+  NeighborList nl;
+  nl.rebuild(s, 0.3, true);
+  // Give every listed pair a distinctive state keyed by its ids, with the normal pointing from
+  // the lower id to the higher one.
+  auto key = [](int32_t a, int32_t b) { return 1.0 + std::min(a, b) * 1000.0 + std::max(a, b); };
+  for (size_t i = 0; i + 1 < nl.start.size(); ++i)
+    for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
+      const int32_t a = s.p.id[i], b = s.p.id[nl.partner[k]];
+      nl.contact.fn[k] = key(a, b);
+      nl.contact.xi[k] = -key(a, b);
+      nl.contact.nx[k] = a < b ? 1.0 : -1.0;
+      nl.contact.ny[k] = 0.0;
+    }
+  // Shuffle the geometry slightly so cells and order change, then rebuild.
+  Rng rng(9);
+  for (size_t i = 0; i < s.p.size(); ++i) s.p.x[i] += rng.uniform(-0.05, 0.05);
+  std::reverse(s.p.x.begin(), s.p.x.begin());  // order is changed by the rebuild's sort
+  nl.rebuild(s, 0.3, true);
+  size_t carried = 0;
+  for (size_t i = 0; i + 1 < nl.start.size(); ++i)
+    for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
+      if (nl.contact.fn[k] == 0) continue;
+      const int32_t a = s.p.id[i], b = s.p.id[nl.partner[k]];
+      ++carried;
+      EXPECT_EQ(nl.contact.fn[k], key(a, b));
+      EXPECT_EQ(nl.contact.xi[k], -key(a, b));
+      EXPECT_EQ(nl.contact.nx[k], a < b ? 1.0 : -1.0) << "normal must turn with the owner";
+    }
+  EXPECT_GT(carried, 100u);
+}
+
+}  // namespace
+}  // namespace shearlab

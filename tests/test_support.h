@@ -1,0 +1,81 @@
+// Small builders shared by the tests: hand-placed disks and quick sheared scenes.
+#pragma once
+#include <cmath>
+#include <vector>
+
+#include "engine/contacts.h"
+#include "engine/neighbors.h"
+#include "engine/scene.h"
+#include "engine/simulation.h"
+#include "engine/state.h"
+
+namespace shearlab::testing {
+
+struct Disk {
+  double x, y, R;
+  Kind kind = Kind::Free;
+};
+
+// Disks in a wide x-periodic box (ids in the given order).
+inline State placeDisks(const std::vector<Disk>& disks, double Lx = 50.0) {
+  State s;
+  s.Lx = Lx;
+  s.p.resize(disks.size());
+  for (size_t i = 0; i < disks.size(); ++i) {
+    s.p.x[i] = disks[i].x;
+    s.p.y[i] = disks[i].y;
+    s.p.R[i] = disks[i].R;
+    s.p.kind[i] = static_cast<uint8_t>(disks[i].kind);
+    s.p.id[i] = static_cast<int32_t>(i);
+  }
+  return s;
+}
+
+inline size_t indexOf(const State& s, int32_t id) {
+  for (size_t i = 0; i < s.p.size(); ++i)
+    if (s.p.id[i] == id) return i;
+  return s.p.size();
+}
+
+// One force pass; returns the lagged contact power it computed.
+inline ContactPower forcePass(State& s, NeighborList& nl, const ContactLaw& law, double dt,
+                              bool previousValid = true) {
+  ContactPower p;
+  computeContactForces(s, nl, law, dt, previousValid, p, 1);
+  return p;
+}
+
+// A small sheared scene that prepares quickly (direct placement, relaxed overlaps).
+inline Scene quickScene(int64_t N = 150, double mu = 0.5, double J = 0.05, double strain = 2.0) {
+  Scene s;
+  s.name = "test";
+  s.N = N;
+  s.mu_p = mu;
+  s.J = J;
+  s.strain = strain;
+  s.seed = 3;
+  s.preparation = Preparation::Direct;
+  s.initial_phi = 0.78;
+  s.sample_every = 0.05;
+  s.transient_block = 0.5;
+  s.error_block = 0.25;
+  s.bulk_margin = 1.5;
+  return s;
+}
+
+// Sum over all grains of V . F + omega tau (walls with their imposed velocities).
+inline double bodyPower(const State& s) {
+  double sum = 0;
+  for (size_t i = 0; i < s.p.size(); ++i)
+    sum += s.p.vx[i] * s.p.fx[i] + s.p.vy[i] * s.p.fy[i] + s.p.w[i] * s.p.tq[i];
+  return sum;
+}
+
+// Elastic energy of the normal springs of the stored contacts.
+inline double normalElasticEnergy(const NeighborList& nl, double kn) {
+  double e = 0;
+  for (double f : nl.contact.fn) e += 0.5 * f * f / kn;
+  return e;
+}
+
+}  // namespace shearlab::testing

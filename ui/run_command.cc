@@ -1,0 +1,369 @@
+#include "run_command.h"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <omp.h>
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+#include "engine/checkpoint.h"
+#include "engine/guards.h"
+#include "engine/io/observable_log.h"
+#include "engine/io/preset.h"
+#include "engine/io/summary.h"
+#include "engine/io/xyz.h"
+#include "engine/prepare.h"
+#include "engine/simulation.h"
+#include "engine/steady_state.h"
+#include "engine/version.h"
+#include "progress.h"
+#include "signals.h"
+
+namespace shearlab {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+struct BadInput : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct RunOptions {
+  std::string preset, out, resume;
+  std::vector<std::string> sets;
+  int threads = 0;
+  bool force = false, quiet = false;
+};
+
+const char kUsage[] =
+    "usage: shearlab run PRESET [--out DIR] [--set key=value]... [--threads N] [--force] "
+    "[--quiet]\n"
+    "       shearlab run --resume DIR [--threads N] [--force]";
+
+RunOptions parseOptions(const std::vector<std::string>& args) {
+  RunOptions o;
+  for (size_t k = 0; k < args.size(); ++k) {
+    const std::string& a = args[k];
+    auto value = [&]() -> std::string {
+      if (k + 1 >= args.size()) throw BadInput(a + " needs a value\n" + kUsage);
+      return args[++k];
+    };
+    if (a == "--out")
+      o.out = value();
+    else if (a == "--set")
+      o.sets.push_back(value());
+    else if (a == "--resume")
+      o.resume = value();
+    else if (a == "--force")
+      o.force = true;
+    else if (a == "--quiet")
+      o.quiet = true;
+    else if (a == "--threads") {
+      const std::string v = value();
+      try {
+        o.threads = std::stoi(v);
+      } catch (...) {
+        o.threads = -1;
+      }
+      if (o.threads < 1 || o.threads > 1024)
+        throw BadInput("--threads must be a positive integer, got " + v);
+    } else if (!a.empty() && a[0] == '-') {
+      throw BadInput("unknown option " + a + "\n" + kUsage);
+    } else if (o.preset.empty()) {
+      o.preset = a;
+    } else {
+      throw BadInput("unexpected argument " + a + "\n" + kUsage);
+    }
+  }
+  if (o.resume.empty() == o.preset.empty())
+    throw BadInput(o.resume.empty() ? std::string("missing PRESET\n") + kUsage
+                                    : std::string("give either PRESET or --resume DIR\n") + kUsage);
+  if (!o.resume.empty() && !o.sets.empty())
+    throw BadInput("--set cannot change the scene of a run being resumed");
+  if (!o.resume.empty()) o.out = o.resume;
+  if (o.out.empty()) o.out = "runs/" + fs::path(o.preset).stem().string();
+  return o;
+}
+
+double availableMemoryBytes() {
+  std::ifstream f("/proc/meminfo");
+  std::string key;
+  double kb = 0;
+  while (f >> key >> kb) {
+    if (key == "MemAvailable:") return kb * 1024;
+    f.ignore(256, '\n');
+  }
+  return 0;
+}
+
+void checkMemory(const Scene& s) {
+  const double need = estimatedMemoryBytes(s), have = availableMemoryBytes();
+  if (have > 0 && need > 0.8 * have) {
+    std::ostringstream m;
+    m.precision(3);
+    m << "field 'N' = " << s.N << " would need about " << need / 1e9 << " GB of memory, but only "
+      << have / 1e9 << " GB are available: lower N";
+    throw BadInput(m.str());
+  }
+}
+
+void prepareOutputFolder(const std::string& dir, bool resuming, bool force) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw BadInput("cannot create output folder '" + dir + "': " + ec.message());
+  if (!fs::is_directory(dir)) throw BadInput("output path '" + dir + "' is not a folder");
+  const std::string probe = dir + "/.shearlab-write-test";
+  {
+    std::ofstream f(probe);
+    f << "test\n";
+    f.flush();
+    if (!f) {
+      fs::remove(probe, ec);
+      throw BadInput("output folder '" + dir + "' is not writable (or the disk is full)");
+    }
+  }
+  fs::remove(probe, ec);
+  if (!resuming && !force &&
+      (fs::exists(dir + "/observables.jsonl") || fs::exists(dir + "/checkpoint.bin")))
+    throw BadInput("output folder '" + dir + "' already holds a run: resume it with --resume " +
+                   dir + ", overwrite it with --force, or choose another --out");
+}
+
+json headerJson(const Scene& scene, const Simulation& sim) {
+  json h;
+  h["shearlab_log"] = 1;
+  h["version"] = kVersion;
+  h["scene"] = scene.name;
+  h["description"] = scene.description;
+  h["scene_hash"] = sceneHash(scene);
+  h["parameters"] = sceneToJson(scene);
+  h["derived"] = {{"k_n", scene.kn()},
+                  {"k_t", scene.kt()},
+                  {"c_d", kDragCoefficient},
+                  {"gamma_dot", scene.gammaDot()},
+                  {"dt", scene.dt()},
+                  {"steps_per_strain", scene.stepsPerStrain()},
+                  {"Lx", boxWidth(scene)},
+                  {"free_disks", scene.N},
+                  {"grains", sim.state().p.size()}};
+  h["units"] = {{"length", "mean diameter D"},
+                {"stress", "imposed pressure p"},
+                {"time", "eta0 / p"},
+                {"viscosity", "eta0"}};
+  h["observables"] = observableDescriptions();
+  return h;
+}
+
+class Run {
+ public:
+  Run(RunOptions o) : opt_(std::move(o)) {}
+  int execute();
+
+ private:
+  void startNew();
+  void resume();
+  void checkpoint();
+  int finish();
+  int failNumerical(const std::string& diagnosis);
+  double wallSeconds() const {
+    return priorSeconds_ + std::chrono::duration<double>(Clock::now() - started_).count();
+  }
+  std::string path(const char* name) const { return opt_.out + "/" + name; }
+
+  RunOptions opt_;
+  Scene scene_;
+  std::unique_ptr<Simulation> sim_;
+  std::optional<ObservableLog> log_;
+  Clock::time_point started_ = Clock::now();
+  double priorSeconds_ = 0;
+  double lastCheckpointStrain_ = -1;
+  std::string lastCheckpointWhere_ = "none yet";
+};
+
+void Run::startNew() {
+  scene_ = loadPreset(opt_.preset);
+  for (const auto& s : opt_.sets) applyOverride(scene_, s);
+  checkMemory(scene_);
+  prepareOutputFolder(opt_.out, false, opt_.force);
+  std::error_code ec;
+  fs::remove(path("checkpoint.bin"), ec);
+  fs::remove(path("summary.json"), ec);
+  sim_ = std::make_unique<Simulation>(scene_, opt_.threads);
+  log_.emplace(ObservableLog::create(path("observables.jsonl"), headerJson(scene_, *sim_)));
+}
+
+void Run::resume() {
+  prepareOutputFolder(opt_.out, true, opt_.force);
+  CheckpointFile ck;
+  try {
+    ck = readCheckpoint(path("checkpoint.bin"));
+  } catch (const CheckpointError& e) {
+    throw BadInput(std::string("cannot resume: ") + e.what());
+  }
+  if (ck.header.version != kVersion && !opt_.force)
+    throw BadInput("cannot resume: '" + opt_.out + "' was written by shearlab " +
+                   ck.header.version + ", this is " + kVersion + " (--force to try anyway)");
+  json sceneJson;
+  try {
+    sceneJson = json::parse(ck.header.sceneJson);
+  } catch (const json::parse_error&) {
+    throw BadInput("cannot resume: the checkpoint's scene is not valid JSON");
+  }
+  const std::string name = sceneJson.value("name", "scene");
+  sceneJson.erase("name");
+  Scene base;
+  base.name = name;
+  scene_ = sceneFromJson(sceneJson, path("checkpoint.bin"), base);
+  if (sceneHash(scene_) != ck.header.sceneHash)
+    throw BadInput("cannot resume: the checkpoint's scene does not match its hash");
+  std::string logHash;
+  try {
+    logHash = readObservableLog(path("observables.jsonl")).header.value("scene_hash", "");
+  } catch (const std::exception& e) {
+    throw BadInput(std::string("cannot resume: ") + e.what());
+  }
+  if (logHash != ck.header.sceneHash && !opt_.force)
+    throw BadInput("cannot resume: observables.jsonl belongs to scene " + logHash +
+                   " but the checkpoint to " + ck.header.sceneHash + " (--force to resume anyway)");
+  if (static_cast<int64_t>(fs::file_size(path("observables.jsonl"))) < ck.header.logBytes)
+    throw BadInput("cannot resume: observables.jsonl is shorter than the checkpoint expects");
+  BinaryReader reader(ck.payload.data(), ck.payload.size());
+  try {
+    sim_ = Simulation::restore(scene_, reader, opt_.threads);
+  } catch (const CheckpointError& e) {
+    throw BadInput(std::string("cannot resume: ") + e.what());
+  }
+  priorSeconds_ = ck.header.wallSeconds;
+  log_.emplace(ObservableLog::resume(path("observables.jsonl"), ck.header.logBytes));
+  lastCheckpointStrain_ = sim_->strain();
+  lastCheckpointWhere_ = path("checkpoint.bin");
+}
+
+void Run::checkpoint() {
+  CheckpointHeader h;
+  h.version = kVersion;
+  h.sceneHash = sceneHash(scene_);
+  h.sceneJson = sceneToJson(scene_).dump();
+  h.logBytes = log_->bytes();
+  h.wallSeconds = wallSeconds();
+  writeCheckpoint(path("checkpoint.bin"), h, *sim_);
+  lastCheckpointStrain_ = sim_->strain();
+  std::ostringstream m;
+  m << path("checkpoint.bin") << " (" << sim_->status() << ")";
+  lastCheckpointWhere_ = m.str();
+}
+
+int Run::failNumerical(const std::string& diagnosis) {
+  std::cerr << "shearlab: numerical failure: " << diagnosis << "\n"
+            << "shearlab: the log " << path("observables.jsonl") << " is complete up to the last "
+            << "sample; last good checkpoint: " << lastCheckpointWhere_ << "\n";
+  return kExitNumerical;
+}
+
+int Run::finish() {
+  const SteadyState steady =
+      analyseSteadyState(sim_->samples(), scene_.transient_block, scene_.error_block);
+  RunCost cost;
+  cost.wallSeconds = wallSeconds();
+  cost.prepSteps = sim_->prepSteps();
+  cost.shearSteps = sim_->state().step;
+  cost.particles = static_cast<double>(sim_->state().p.size());
+  cost.threads = sim_->threads();
+  const json summary = summaryJson(scene_, steady, cost, sim_->warnings());
+  writeFileAtomically(path("summary.json"), summary.dump(2) + "\n");
+  writeExtendedXyz(path("final.xyz"), *sim_->snapshot());
+  checkpoint();
+
+  auto show = [&](const char* name) {
+    const auto it = steady.values.find(name);
+    if (it == steady.values.end()) return;
+    std::printf("  %-16s %12.5g +- %.2g\n", name, it->second.mean, it->second.error);
+  };
+  std::printf("shearlab: %s finished: %s\n", scene_.name.c_str(), opt_.out.c_str());
+  std::printf("  steady state %s from strain %.3g (%zu samples, %zu blocks)\n",
+              steady.reached ? "reached" : "NOT reached (second half used)", steady.startStrain,
+              steady.samples, steady.blocks);
+  for (const char* name : {"mu", "phi", "J", "L", "L_T", "L_R", "chi", "z"}) show(name);
+  std::printf("  %-16s %12.3g\n", "energy_residual", steady.energyResidual);
+  std::printf("  %-16s %12.3g  (%.1f s on %d thread%s)\n", "particle-steps/s",
+              cost.particleStepsPerSecond(), cost.wallSeconds, cost.threads,
+              cost.threads == 1 ? "" : "s");
+  for (const auto& w : sim_->warnings()) std::printf("  warning: %s\n", w.c_str());
+  return kExitOk;
+}
+
+int Run::execute() {
+  if (opt_.threads == 0) opt_.threads = omp_get_max_threads();
+  if (opt_.resume.empty())
+    startNew();
+  else
+    resume();
+  if (sim_->done()) {
+    std::fprintf(stderr, "shearlab: the run in %s is already complete; rewriting its summary\n",
+                 opt_.out.c_str());
+    return finish();
+  }
+  installStopHandlers();
+  Progress progress(!opt_.quiet, ::isatty(STDERR_FILENO) != 0);
+  auto lastCheckpoint = Clock::now();
+  int64_t steps = 0;
+  while (!sim_->done()) {
+    sim_->step();
+    if (auto bad = checkStep(*sim_)) return failNumerical(*bad);
+    if (sim_->sampleDue()) {
+      const Sample& s = sim_->takeSample();
+      if (auto bad = checkState(*sim_)) return failNumerical(*bad);
+      log_->write(s);
+    }
+    if (const int sig = stopSignal()) {
+      checkpoint();
+      progress.message("shearlab: stopped by signal " + std::to_string(sig) + " (" +
+                       sim_->status() +
+                       "); checkpoint written. Continue with: shearlab run "
+                       "--resume " +
+                       opt_.out);
+      return kExitInterrupted + (sig == SIGTERM ? 13 : 0);
+    }
+    if ((++steps & 255) == 0 &&
+        std::chrono::duration<double>(Clock::now() - lastCheckpoint).count() >
+            scene_.checkpoint_seconds) {
+      checkpoint();
+      lastCheckpoint = Clock::now();
+    }
+    progress.update(*sim_);
+  }
+  progress.finish(*sim_);
+  return finish();
+}
+
+}  // namespace
+
+int runCommand(const std::vector<std::string>& args) {
+  try {
+    return Run(parseOptions(args)).execute();
+  } catch (const BadInput& e) {
+    std::cerr << "shearlab: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const PresetError& e) {
+    std::cerr << "shearlab: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const SceneError& e) {
+    std::cerr << "shearlab: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "shearlab: error: " << e.what() << "\n";
+    return kExitFailure;
+  }
+}
+
+}  // namespace shearlab
