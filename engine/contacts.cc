@@ -1,5 +1,7 @@
 #include "contacts.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -10,21 +12,23 @@ namespace {
 struct Kernel {
   const double *x, *y, *R, *vx, *vy, *w;
   double *fx, *fy, *tq;
-  const int32_t *start, *partner;
-  const int8_t* image;
-  double *fn, *nx, *ny, *xi;
-  uint8_t* sliding;
+  double *carryX, *carryY, *carryT;
+  const int32_t *start, *split;
+  PairState* pairs;
+  double* xi;
   double Lx, kn, kt, mu, dt;
-  bool previousValid;
 };
 
-// Pairs owned by the particles of one cell row write only to that row and the next one, so
-// all even rows can run concurrently, then all odd rows. The order of additions into any
-// particle's force is then fixed, whatever the thread count.
-template <bool Friction>
+// A cell row's pairs write the row's own forces (fx) and, for partners in the row above, that
+// row's carry arrays. No two rows write the same memory, so rows run in any order on any
+// number of threads, and every force is summed in the same order: results do not depend on
+// the thread count.
+//
+// Per pair, in the order of docs/physics.md: the stored contact's power and spring update with
+// the previous step's velocities (Lagged), then the new overlap, cap and forces. Everything
+// lives in local restrict pointers so that the compiler keeps them in registers.
+template <bool Friction, bool Lagged>
 void contactRow(const Kernel& K, int32_t begin, int32_t end, ContactPower& rowPower) {
-  // Everything the loop reads lives in locals: stores through the force pointers could
-  // otherwise alias the kernel's fields and force reloads on every pair.
   const double* __restrict x = K.x;
   const double* __restrict y = K.y;
   const double* __restrict R = K.R;
@@ -34,50 +38,54 @@ void contactRow(const Kernel& K, int32_t begin, int32_t end, ContactPower& rowPo
   double* __restrict fx = K.fx;
   double* __restrict fy = K.fy;
   double* __restrict tq = K.tq;
-  const int32_t* __restrict start = K.start;
-  const int32_t* __restrict partner = K.partner;
-  const int8_t* __restrict image = K.image;
-  double* __restrict fn = K.fn;
-  double* __restrict nx = K.nx;
-  double* __restrict ny = K.ny;
-  double* __restrict xi = K.xi;
-  uint8_t* __restrict sliding = K.sliding;
+  double* __restrict cx = K.carryX;
+  double* __restrict cy = K.carryY;
+  double* __restrict ct = K.carryT;
+  PairState* __restrict pairs = K.pairs;
+  double* __restrict xis = K.xi;
   const double Lx = K.Lx, kn = K.kn, kt = K.kt, mu = K.mu, dt = K.dt;
-  const bool previousValid = K.previousValid;
-  double pNormal = 0, pSliding = 0, pRolling = 0;  // local: other rows' sums share cache lines
+  double pNormal = 0, pSliding = 0, pRolling = 0;  // local: neighbouring rows' sums share lines
 
+  for (int32_t i = begin; i < end; ++i) {
+    fx[i] = 0, fy[i] = 0;
+    if (Friction) tq[i] = 0;
+  }
   for (int32_t i = begin; i < end; ++i) {
     const double xi0 = x[i], yi0 = y[i], Ri = R[i];
     const double vxi = vx[i], vyi = vy[i];
     const double spinI = Friction ? Ri * w[i] : 0.0;
     double fxi = 0, fyi = 0, tqi = 0;
-    const int32_t kEnd = start[i + 1];
-    for (int32_t k = start[i]; k < kEnd; ++k) {
-      const int32_t j = partner[k];
+    auto pairForce = [&](int32_t k, double* __restrict px, double* __restrict py,
+                         double* __restrict pt) {
+      PairState& pk = pairs[k];
+      const int32_t j = pk.partner;
       const double Rj = R[j];
-      double xik = Friction ? xi[k] : 0.0;
-      const double fnOld = fn[k];
-      if (previousValid && fnOld > 0) {
-        const auto u = relativeVelocity(vx[j] - vxi, vy[j] - vyi, nx[k], ny[k],
+      const double fnOld = pk.fn;
+      double xik = Friction ? xis[k] : 0.0;
+      if (Lagged && fnOld > 0) {
+        const auto u = relativeVelocity(vx[j] - vxi, vy[j] - vyi, pk.nx, pk.ny,
                                         Friction ? Rj * w[j] + spinI : 0.0);
         pNormal -= u.normal * fnOld;
         if (Friction) {
           const double p = kt * xik * u.tangential;  // -u_T f_T with f_T = -k_t xi
-          if (sliding[k])
+          if (pk.sliding)
             pSliding += p;
           else
             pRolling += p;
           xik += u.tangential * dt;
         }
       }
-      const double dx = x[j] - xi0 + image[k] * Lx;
+      double dx = x[j] - xi0;
+      if (pk.image) dx += pk.image * Lx;  // rare: only pairs across the periodic seam
       const double dy = y[j] - yi0;
       const double rc = Ri + Rj;
       const double r2 = dx * dx + dy * dy;
       if (r2 >= rc * rc) {
-        fn[k] = 0;
-        if (Friction) xi[k] = 0, sliding[k] = 0;  // separated: history erased
-        continue;
+        if (fnOld > 0) {  // separated: history erased (untouched pairs stay clean in cache)
+          pk.fn = 0;
+          if (Friction) xis[k] = 0, pk.sliding = 0;
+        }
+        return;
       }
       const double dist = std::sqrt(r2);
       const double inv = 1.0 / dist;
@@ -92,23 +100,26 @@ void contactRow(const Kernel& K, int32_t begin, int32_t end, ContactPower& rowPo
           fT = std::copysign(cap, fT);
           xik = -fT / kt;
         }
-        xi[k] = xik;
-        sliding[k] = slide;
+        xis[k] = xik;
+        pk.sliding = slide;
       }
-      fn[k] = fN;
-      nx[k] = nxk;
-      ny[k] = nyk;
+      pk.fn = fN;
+      pk.nx = nxk;
+      pk.ny = nyk;
       const double Fx = fN * nxk - fT * nyk;  // force on j from i: f_N n + f_T t
       const double Fy = fN * nyk + fT * nxk;
-      fx[j] += Fx;
-      fy[j] += Fy;
+      px[j] += Fx;
+      py[j] += Fy;
       fxi -= Fx;
       fyi -= Fy;
       if (Friction) {
-        tq[j] -= Rj * fT;
+        pt[j] -= Rj * fT;
         tqi -= Ri * fT;
       }
-    }
+    };
+    const int32_t mid = K.split[i], last = K.start[i + 1];
+    for (int32_t k = K.start[i]; k < mid; ++k) pairForce(k, fx, fy, tq);
+    for (int32_t k = mid; k < last; ++k) pairForce(k, cx, cy, ct);
     fx[i] += fxi;
     fy[i] += fyi;
     if (Friction) tq[i] += tqi;
@@ -119,48 +130,62 @@ void contactRow(const Kernel& K, int32_t begin, int32_t end, ContactPower& rowPo
 }
 
 template <bool Friction>
+void gatherRow(const Kernel& K, int32_t begin, int32_t end) {
+  for (int32_t i = begin; i < end; ++i) {
+    K.fx[i] += K.carryX[i], K.carryX[i] = 0;
+    K.fy[i] += K.carryY[i], K.carryY[i] = 0;
+    if (Friction) K.tq[i] += K.carryT[i], K.carryT[i] = 0;
+  }
+}
+
+template <bool Friction>
 void computeT(State& s, NeighborList& nl, const ContactLaw& law, double dt, bool previousValid,
               ContactPower& previous, int threads) {
   Particles& p = s.p;
-  Kernel K{p.x.data(),
-           p.y.data(),
-           p.R.data(),
-           p.vx.data(),
-           p.vy.data(),
-           p.w.data(),
-           p.fx.data(),
-           p.fy.data(),
-           p.tq.data(),
-           nl.start.data(),
-           nl.partner.data(),
-           nl.image.data(),
-           nl.contact.fn.data(),
-           nl.contact.nx.data(),
-           nl.contact.ny.data(),
-           Friction ? nl.contact.xi.data() : nullptr,
-           Friction ? nl.contact.sliding.data() : nullptr,
-           s.Lx,
-           law.kn,
-           law.kt,
-           law.mu,
-           dt,
-           previousValid};
+  const size_t n = p.size();
+  if (nl.carryX.size() != n) {  // e.g. restored from a checkpoint
+    nl.carryX.assign(n, 0.0);
+    nl.carryY.assign(n, 0.0);
+    nl.carryT.assign(n, 0.0);
+  }
+  const Kernel K{p.x.data(),
+                 p.y.data(),
+                 p.R.data(),
+                 p.vx.data(),
+                 p.vy.data(),
+                 p.w.data(),
+                 p.fx.data(),
+                 p.fy.data(),
+                 p.tq.data(),
+                 nl.carryX.data(),
+                 nl.carryY.data(),
+                 nl.carryT.data(),
+                 nl.start.data(),
+                 nl.split.data(),
+                 nl.pairs.data(),
+                 Friction ? nl.xi.data() : nullptr,
+                 s.Lx,
+                 law.kn,
+                 law.kt,
+                 law.mu,
+                 dt};
   const int rows = static_cast<int>(nl.rows());
-  const int32_t n = static_cast<int32_t>(p.size());
   std::vector<ContactPower> rowPower(rows);
+  // Each thread takes a contiguous chunk of rows. A row's forces are complete once its own
+  // pairs and those of the row below are done: gather it at once (while it is in cache) when
+  // the same thread did the row below, the chunk's first row after the barrier.
+  auto rowFn = previousValid ? contactRow<Friction, true> : contactRow<Friction, false>;
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
-#pragma omp for schedule(static)
-    for (int32_t i = 0; i < n; ++i) {
-      K.fx[i] = 0;
-      K.fy[i] = 0;
-      if (Friction) K.tq[i] = 0;
+    const int T = omp_get_num_threads(), t = omp_get_thread_num();
+    const int first = static_cast<int>(static_cast<int64_t>(rows) * t / T);
+    const int last = static_cast<int>(static_cast<int64_t>(rows) * (t + 1) / T);
+    for (int r = first; r < last; ++r) {
+      rowFn(K, nl.rowStart[r], nl.rowStart[r + 1], rowPower[r]);
+      if (r > first) gatherRow<Friction>(K, nl.rowStart[r], nl.rowStart[r + 1]);
     }
-    for (int parity = 0; parity < 2; ++parity) {
-#pragma omp for schedule(dynamic, 1)
-      for (int r = parity; r < rows; r += 2)
-        contactRow<Friction>(K, nl.rowStart[r], nl.rowStart[r + 1], rowPower[r]);
-    }
+#pragma omp barrier
+    if (first < last) gatherRow<Friction>(K, nl.rowStart[first], nl.rowStart[first + 1]);
   }
   for (const auto& rp : rowPower) previous += rp;  // fixed order: thread-count independent
 }
@@ -178,18 +203,18 @@ void computeContactForces(State& s, NeighborList& nl, const ContactLaw& law, dou
 ContactPower storedContactPower(const State& s, const NeighborList& nl, const ContactLaw& law) {
   ContactPower power;
   const Particles& p = s.p;
-  const bool friction = law.friction() && !nl.contact.xi.empty();
+  const bool friction = law.friction() && !nl.xi.empty();
   for (size_t i = 0; i + 1 < nl.start.size(); ++i)
     for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
-      if (nl.contact.fn[k] <= 0) continue;
-      const int32_t j = nl.partner[k];
+      const PairState& pk = nl.pairs[k];
+      if (pk.fn <= 0) continue;
+      const int32_t j = pk.partner;
       const double spin = friction ? p.R[i] * p.w[i] + p.R[j] * p.w[j] : 0.0;
-      const auto u = relativeVelocity(p.vx[j] - p.vx[i], p.vy[j] - p.vy[i], nl.contact.nx[k],
-                                      nl.contact.ny[k], spin);
-      power.normal -= u.normal * nl.contact.fn[k];
+      const auto u = relativeVelocity(p.vx[j] - p.vx[i], p.vy[j] - p.vy[i], pk.nx, pk.ny, spin);
+      power.normal -= u.normal * pk.fn;
       if (friction) {
-        const double pt = law.kt * nl.contact.xi[k] * u.tangential;
-        (nl.contact.sliding[k] ? power.sliding : power.rolling) += pt;
+        const double pt = law.kt * nl.xi[k] * u.tangential;
+        (pk.sliding ? power.sliding : power.rolling) += pt;
       }
     }
   return power;

@@ -55,10 +55,10 @@ std::optional<std::string> checkState(const Simulation& sim) {
   int32_t wi = -1, wj = -1;
   for (size_t i = 0; i + 1 < nl.start.size(); ++i)
     for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
-      if (nl.contact.fn[k] > worst * kn) {
-        worst = nl.contact.fn[k] / kn;
+      if (nl.pairs[k].fn > worst * kn) {
+        worst = nl.pairs[k].fn / kn;
         wi = p.id[i];
-        wj = p.id[nl.partner[k]];
+        wj = p.id[nl.pairs[k].partner];
       }
   const double bound = sim.scene().max_overlap;
   const bool preparing = sim.phase() == Phase::Sediment || sim.phase() == Phase::Relax;

@@ -5,19 +5,6 @@
 
 namespace shearlab {
 
-void PairContacts::resize(size_t n, bool friction) {
-  fn.assign(n, 0.0);
-  nx.assign(n, 0.0);
-  ny.assign(n, 0.0);
-  if (friction) {
-    xi.assign(n, 0.0);
-    sliding.assign(n, 0);
-  } else {
-    xi.clear();
-    sliding.clear();
-  }
-}
-
 bool NeighborList::stale(double maxDisp2, double gammaDot, double time) const {
   if (start.empty()) return true;
   // A pair outside the list was farther than r_c + skin; to touch now its relative
@@ -77,9 +64,8 @@ void NeighborList::rebuild(State& s, double skinWidth, bool friction) {
 
   // Pairs: same row (j > i) and the row above, in the neighbouring columns.
   start.assign(n + 1, 0);
-  partner.clear();
-  image.clear();
-  std::vector<int32_t> keptFrom;  // index into carried_ or -1, per new pair
+  split.assign(n, 0);
+  pairs.clear();
   const double halfL = 0.5 * Lx;
   for (int cy = 0; cy < nyC; ++cy) {
     for (int cx = 0; cx < nxC; ++cx) {
@@ -88,9 +74,11 @@ void NeighborList::rebuild(State& s, double skinWidth, bool friction) {
       if (nxC < 3) cols[0] = 0, cols[1] = 1;
       const int c = cy * nxC + cx;
       for (int32_t i = cellStart_[c]; i < cellStart_[c + 1]; ++i) {
-        start[i] = static_cast<int32_t>(partner.size());
+        start[i] = static_cast<int32_t>(pairs.size());
+        split[i] = -1;
         const bool iFree = p.isFree(i);
         for (int row = cy; row <= std::min(cy + 1, nyC - 1); ++row) {
+          if (row == cy + 1) split[i] = static_cast<int32_t>(pairs.size());
           for (int q = 0; q < ncols; ++q) {
             const int cj = row * nxC + cols[q];
             for (int32_t j = cellStart_[cj]; j < cellStart_[cj + 1]; ++j) {
@@ -105,28 +93,33 @@ void NeighborList::rebuild(State& s, double skinWidth, bool friction) {
               const double dy = p.y[j] - p.y[i];
               const double rc = p.R[i] + p.R[j] + skin;
               if (dx * dx + dy * dy >= rc * rc) continue;
-              partner.push_back(j);
-              image.push_back(img);
+              pairs.push_back(PairState{j, img, 0, 0, 0.0, 0.0, 0.0});
             }
           }
         }
       }
     }
   }
-  start[n] = static_cast<int32_t>(partner.size());
+  start[n] = static_cast<int32_t>(pairs.size());
+  for (size_t i = 0; i < n; ++i)
+    if (split[i] < 0) split[i] = start[i + 1];  // top row: no row above
+  carryX.assign(n, 0.0);
+  carryY.assign(n, 0.0);
+  carryT.assign(n, 0.0);
 
-  contact.resize(partner.size(), friction);
+  xi.assign(friction ? pairs.size() : 0, 0.0);
   for (size_t i = 0; i < n; ++i) {
     for (int32_t c = carriedStart_[i]; c < carriedStart_[i + 1]; ++c) {
       const Carried& h = carried_[c];
       for (int32_t k = start[i]; k < start[i + 1]; ++k) {
-        if (partner[k] != h.partner) continue;
-        contact.fn[k] = h.fn;
-        contact.nx[k] = h.nx;
-        contact.ny[k] = h.ny;
+        PairState& pk = pairs[k];
+        if (pk.partner != h.partner) continue;
+        pk.fn = h.fn;
+        pk.nx = h.nx;
+        pk.ny = h.ny;
         if (friction) {
-          contact.xi[k] = h.xi;
-          contact.sliding[k] = h.sliding;
+          xi[k] = h.xi;
+          pk.sliding = h.sliding;
         }
         break;
       }
@@ -144,12 +137,12 @@ void NeighborList::carryOver(const std::vector<int32_t>& oldStart, bool friction
   carriedStart_.assign(n + 1, 0);
   carried_.clear();
   if (oldStart.size() != n + 1) return;  // first build, or the particle set changed
-  const bool hadFriction = !contact.xi.empty();
+  const bool hadFriction = !xi.empty();
   // Count, then fill buckets keyed by the lower new index (the new owner).
   for (size_t i = 0; i < n; ++i)
     for (int32_t k = oldStart[i]; k < oldStart[i + 1]; ++k)
-      if (contact.fn[k] > 0) {
-        const int32_t a = newOf_[i], b = newOf_[partner[k]];
+      if (pairs[k].fn > 0) {
+        const int32_t a = newOf_[i], b = newOf_[pairs[k].partner];
         ++carriedStart_[std::min(a, b) + 1];
       }
   for (size_t i = 0; i < n; ++i) carriedStart_[i + 1] += carriedStart_[i];
@@ -157,16 +150,17 @@ void NeighborList::carryOver(const std::vector<int32_t>& oldStart, bool friction
   std::vector<int32_t> fill(carriedStart_.begin(), carriedStart_.end() - 1);
   for (size_t i = 0; i < n; ++i)
     for (int32_t k = oldStart[i]; k < oldStart[i + 1]; ++k) {
-      if (contact.fn[k] <= 0) continue;
-      const int32_t a = newOf_[i], b = newOf_[partner[k]];
+      const PairState& pk = pairs[k];
+      if (pk.fn <= 0) continue;
+      const int32_t a = newOf_[i], b = newOf_[pk.partner];
       const bool flipped = b < a;  // the new owner is the old partner: the normal turns round
       Carried h;
       h.partner = flipped ? a : b;
-      h.fn = contact.fn[k];
-      h.nx = flipped ? -contact.nx[k] : contact.nx[k];
-      h.ny = flipped ? -contact.ny[k] : contact.ny[k];
-      h.xi = hadFriction && friction ? contact.xi[k] : 0.0;  // xi is symmetric in i <-> j
-      h.sliding = hadFriction && friction ? contact.sliding[k] : 0;
+      h.fn = pk.fn;
+      h.nx = flipped ? -pk.nx : pk.nx;
+      h.ny = flipped ? -pk.ny : pk.ny;
+      h.xi = hadFriction && friction ? xi[k] : 0.0;  // xi is symmetric in i <-> j
+      h.sliding = hadFriction && friction ? pk.sliding : 0;
       carried_[fill[std::min(a, b)]++] = h;
     }
 }

@@ -10,24 +10,31 @@
 
 namespace shearlab {
 
-// Per-pair contact state of the last step (same index as NeighborList::partner).
-struct PairContacts {
-  std::vector<double> fn;        // normal force; 0 means "not in contact"
-  std::vector<double> nx, ny;    // unit normal from owner i to partner j
-  std::vector<double> xi;        // tangential spring along t = (-ny, nx); friction only
-  std::vector<uint8_t> sliding;  // Coulomb cap reached; friction only
-  void resize(size_t n, bool friction);
+// One neighbour pair and the state of its contact at the last step, packed so that the pair
+// loop reads one stream (32 bytes) instead of seven.
+struct PairState {
+  int32_t partner;  // j > i in the current particle order
+  int8_t image;     // dx = x[j] - x[i] + image * Lx
+  uint8_t sliding;  // the Coulomb cap was reached (friction only)
+  int16_t unused;
+  double fn;      // normal force; 0 means "not in contact"
+  double nx, ny;  // unit normal from owner i to partner j
 };
+static_assert(sizeof(PairState) == 32, "PairState is meant to pack into 32 bytes");
 
 class NeighborList {
  public:
   // CSR half list in the current particle order: partners j > i of particle i are
-  // partner[start[i] .. start[i+1]), with x image dx = x[j] - x[i] + image * Lx.
+  // partner[start[i] .. start[i+1]), with x image dx = x[j] - x[i] + image * Lx. Partners in
+  // i's own cell row come first, those in the next row from split[i] on.
   std::vector<int32_t> start;
-  std::vector<int32_t> partner;
-  std::vector<int8_t> image;
-  PairContacts contact;
+  std::vector<int32_t> split;
+  std::vector<PairState> pairs;
+  std::vector<double> xi;         // tangential spring along t = (-ny, nx) per pair; friction only
   std::vector<int32_t> rowStart;  // particles of cell row r are [rowStart[r], rowStart[r+1])
+  // Forces that row r's pairs exert on row r+1, kept apart so that no two rows write the same
+  // memory (contacts.cc); zero between steps.
+  std::vector<double> carryX, carryY, carryT;
 
   // Reference of the last build for the displacement criterion.
   std::vector<double> x0, y0;
@@ -42,7 +49,7 @@ class NeighborList {
   // True once some pair may have come closer than the skin allows since the last build.
   // maxDisp2: largest squared non-affine displacement since the build (see integrators).
   bool stale(double maxDisp2, double gammaDot, double time) const;
-  size_t pairCount() const { return partner.size(); }
+  size_t pairCount() const { return pairs.size(); }
   size_t rows() const { return rowStart.empty() ? 0 : rowStart.size() - 1; }
 
  private:

@@ -143,24 +143,24 @@ Sample measureSample(const SampleInputs& in, const IntervalSums& iv, const Conta
   size_t contacts = 0, bulkContacts = 0, slidingBulk = 0, bulkDiskContacts = 0;
   for (size_t i = 0; i + 1 < nl.start.size(); ++i)
     for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
-      const double fn = nl.contact.fn[k];
+      const double fn = nl.pairs[k].fn;
       if (fn <= 0) continue;
-      const size_t j = static_cast<size_t>(nl.partner[k]);
+      const size_t j = static_cast<size_t>(nl.pairs[k].partner);
       const double h = fn / in.kn;
       ++contacts;
       hSum += h;
       hMax = std::max(hMax, h);
       bulkDiskContacts += isBulk[i] + isBulk[j];
       if (!p.isFree(i) || !p.isFree(j)) continue;
-      const double yc = yAtStep(i) + (p.R[i] - 0.5 * h) * nl.contact.ny[k];
+      const double yc = yAtStep(i) + (p.R[i] - 0.5 * h) * nl.pairs[k].ny;
       if (!inBulk(yc)) continue;
       ++bulkContacts;
       const double dvx = p.vx[j] - p.vx[i], dvy = p.vy[j] - p.vy[i];
       vr2Sum += dvx * dvx + dvy * dvy;
-      const bool sliding = in.friction ? nl.contact.sliding[k] != 0 : true;
+      const bool sliding = in.friction ? nl.pairs[k].sliding != 0 : true;
       if (!sliding) continue;
       ++slidingBulk;
-      const auto u = relativeVelocity(dvx, dvy, nl.contact.nx[k], nl.contact.ny[k],
+      const auto u = relativeVelocity(dvx, dvy, nl.pairs[k].nx, nl.pairs[k].ny,
                                       p.R[i] * p.w[i] + p.R[j] * p.w[j]);
       uTSum += std::abs(u.tangential);
     }

@@ -9,7 +9,9 @@ int64_t Scene::stepsPerStrain() const {
   return std::max<int64_t>(1, std::llround(1.0 / (gammaDot() * dt())));
 }
 int64_t Scene::shearSteps() const {
-  return std::max<int64_t>(1, std::llround(strain / (gammaDot() * dt())));
+  // A whole number of sampling intervals: the run ends on the sample nearest to `strain`.
+  const int64_t samples = std::max<int64_t>(1, std::llround(strain / sample_every));
+  return samples * stepsPerSample();
 }
 int64_t Scene::stepsPerSample() const {
   return std::max<int64_t>(1, std::llround(sample_every / (gammaDot() * dt())));

@@ -184,11 +184,15 @@ const FieldSpec* findField(const std::string& name) {
 }
 
 std::string nearestFieldName(const std::string& name) {
+  // Edit distance, with a half-point bonus for names the key begins (mu -> mu_p, not N).
   std::string best;
-  size_t bestDistance = std::numeric_limits<size_t>::max();
+  double bestScore = std::numeric_limits<double>::max();
+  size_t bestDistance = 0;
   for (const auto& f : sceneFields()) {
     const size_t d = editDistance(name, f.name);
-    if (d < bestDistance) bestDistance = d, best = f.name;
+    const bool prefix = f.name.compare(0, name.size(), name) == 0;
+    const double score = static_cast<double>(d) - (prefix ? 0.5 : 0.0);
+    if (score < bestScore) bestScore = score, best = f.name, bestDistance = d;
   }
   const size_t allowed = std::max<size_t>(2, name.size() / 2);
   return bestDistance <= allowed ? best : "";

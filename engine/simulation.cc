@@ -78,7 +78,7 @@ double Simulation::rmsFreeSpeed() const {
 
 double Simulation::maxOverlap() const {
   double fn = 0;
-  for (double f : neighbors_.contact.fn) fn = std::max(fn, f);
+  for (const PairState& pk : neighbors_.pairs) fn = std::max(fn, pk.fn);
   return fn / law_.kn;
 }
 
@@ -252,14 +252,15 @@ std::shared_ptr<const Snapshot> Simulation::snapshot() const {
     snap->theta[k] = p.theta[i];
     snap->kind[k] = p.kind[i];
   }
-  const auto& c = neighbors_.contact;
-  const bool friction = !c.xi.empty();
-  for (size_t i = 0; i + 1 < neighbors_.start.size(); ++i)
-    for (int32_t k = neighbors_.start[i]; k < neighbors_.start[i + 1]; ++k) {
-      if (c.fn[k] <= 0) continue;
-      snap->contacts.push_back({p.id[i], p.id[neighbors_.partner[k]], c.fn[k],
-                                friction ? -law_.kt * c.xi[k] : 0.0, c.nx[k], c.ny[k],
-                                friction ? c.sliding[k] != 0 : true});
+  const NeighborList& nl = neighbors_;
+  const bool friction = !nl.xi.empty();
+  for (size_t i = 0; i + 1 < nl.start.size(); ++i)
+    for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
+      const PairState& pk = nl.pairs[k];
+      if (pk.fn <= 0) continue;
+      snap->contacts.push_back({p.id[i], p.id[pk.partner], pk.fn,
+                                friction ? -law_.kt * nl.xi[k] : 0.0, pk.nx, pk.ny,
+                                friction ? pk.sliding != 0 : true});
     }
   if (!samples_.empty()) snap->latest = samples_.back();
   return snap;
@@ -297,8 +298,8 @@ void Simulation::changeParameters(const Scene& next) {
   if (phase_ == Phase::Shear || phase_ == Phase::Done) {
     law_ = ContactLaw{scene_.kn(), scene_.kt(), scene_.mu_p};
     stepsPerSample_ = scene_.stepsPerSample();
-    endStep_ = state_.step +
-               std::max<int64_t>(0, std::llround(remaining / (scene_.gammaDot() * scene_.dt())));
+    const int64_t samples = std::max<int64_t>(0, std::llround(remaining / scene_.sample_every));
+    endStep_ = state_.step + samples * stepsPerSample_;
     phase_ = state_.step >= endStep_ ? Phase::Done : Phase::Shear;
   } else if (law_.friction()) {
     law_ = ContactLaw{scene_.kn(), scene_.kt(), scene_.mu_p};
@@ -336,17 +337,14 @@ void Simulation::save(BinaryWriter& o) const {
   o.put(state_.Lx);
   o.put(state_.time);
   o.put(state_.step);
+  o.put(state_.strain);
   o.put(state_.walls);
   o.put(state_.nFree);
   const NeighborList& nl = neighbors_;
   o.put(nl.start);
-  o.put(nl.partner);
-  o.put(nl.image);
-  o.put(nl.contact.fn);
-  o.put(nl.contact.nx);
-  o.put(nl.contact.ny);
-  o.put(nl.contact.xi);
-  o.put(nl.contact.sliding);
+  o.put(nl.split);
+  o.put(nl.pairs);
+  o.put(nl.xi);
   o.put(nl.rowStart);
   o.put(nl.x0);
   o.put(nl.y0);
@@ -384,17 +382,14 @@ void Simulation::load(BinaryReader& in) {
   in.get(state_.Lx);
   in.get(state_.time);
   in.get(state_.step);
+  in.get(state_.strain);
   in.get(state_.walls);
   in.get(state_.nFree);
   NeighborList& nl = neighbors_;
   in.get(nl.start);
-  in.get(nl.partner);
-  in.get(nl.image);
-  in.get(nl.contact.fn);
-  in.get(nl.contact.nx);
-  in.get(nl.contact.ny);
-  in.get(nl.contact.xi);
-  in.get(nl.contact.sliding);
+  in.get(nl.split);
+  in.get(nl.pairs);
+  in.get(nl.xi);
   in.get(nl.rowStart);
   in.get(nl.x0);
   in.get(nl.y0);
@@ -426,17 +421,16 @@ void Simulation::load(BinaryReader& in) {
   if (!in.atEnd()) throw CheckpointError("checkpoint has trailing data");
 
   // Cross-checks: indices must stay inside the arrays they address.
-  const size_t n = state_.p.size(), pairs = nl.partner.size();
-  bool ok = nl.start.size() == n + 1 && nl.image.size() == pairs && nl.contact.fn.size() == pairs &&
-            nl.contact.nx.size() == pairs && nl.contact.ny.size() == pairs && nl.x0.size() == n &&
-            nl.y0.size() == n && !nl.rowStart.empty() &&
-            (nl.contact.xi.empty() || nl.contact.xi.size() == pairs) &&
-            nl.contact.sliding.size() == nl.contact.xi.size() &&
-            law_.friction() == !nl.contact.xi.empty();
-  for (size_t i = 0; ok && i < n; ++i) ok = nl.start[i] <= nl.start[i + 1];
+  const size_t n = state_.p.size(), pairs = nl.pairs.size();
+  bool ok = nl.start.size() == n + 1 && nl.split.size() == n && nl.x0.size() == n &&
+            nl.y0.size() == n && !nl.rowStart.empty() && (nl.xi.empty() || nl.xi.size() == pairs) &&
+            law_.friction() == !nl.xi.empty();
+  for (size_t i = 0; ok && i < n; ++i)
+    ok = nl.start[i] <= nl.split[i] && nl.split[i] <= nl.start[i + 1];
   ok = ok && nl.start.front() == 0 && static_cast<size_t>(nl.start.back()) == pairs;
   for (size_t k = 0; ok && k < pairs; ++k)
-    ok = nl.partner[k] >= 0 && static_cast<size_t>(nl.partner[k]) < n;
+    ok = nl.pairs[k].partner >= 0 && static_cast<size_t>(nl.pairs[k].partner) < n &&
+         nl.pairs[k].image >= -1 && nl.pairs[k].image <= 1;
   for (size_t r = 0; ok && r + 1 < nl.rowStart.size(); ++r)
     ok = nl.rowStart[r] <= nl.rowStart[r + 1];
   ok = ok && nl.rowStart.front() == 0 && static_cast<size_t>(nl.rowStart.back()) == n;

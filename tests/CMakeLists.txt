@@ -2,9 +2,12 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(shearlab_tests
+  test_cli.cc
   test_contacts.cc
+  test_determinism.cc
   test_energy.cc
   test_neighbors.cc
+  test_presets.cc
   test_steady_state.cc
   test_walls.cc
 )

@@ -43,7 +43,7 @@ TEST(ContactLaw, NoForceWithoutOverlap) {
     EXPECT_EQ(s.p.fx[i], 0.0);
     EXPECT_EQ(s.p.fy[i], 0.0);
   }
-  EXPECT_EQ(nl.contact.fn[0], 0.0);
+  EXPECT_EQ(nl.pairs[0].fn, 0.0);
 }
 
 // Two overlapping disks, the upper one moving along x relative to the lower one.
@@ -68,10 +68,10 @@ TEST(ContactLaw, TangentialSpringOpposesSlidingBelowTheCap) {
   SlidingPair p(vx, 0.5, dt);
   // u_T = (V_j - V_i) . t = -vx, so xi = -vx dt and f_T = k_t vx dt along t = -x.
   const double fT = kKt * vx * dt;
-  EXPECT_NEAR(p.nl.contact.xi[0], -vx * dt, 1e-15);
+  EXPECT_NEAR(p.nl.xi[0], -vx * dt, 1e-15);
   EXPECT_NEAR(p.s.p.fx[p.upper], -fT, 1e-12);  // resists the motion along +x
   EXPECT_NEAR(p.s.p.fx[p.lower], fT, 1e-12);
-  EXPECT_EQ(p.nl.contact.sliding[0], 0) << "below the cap the contact rolls";
+  EXPECT_EQ(p.nl.pairs[0].sliding, 0) << "below the cap the contact rolls";
   // Torques -R f_T on both disks.
   EXPECT_NEAR(p.s.p.tq[p.upper], -0.5 * fT, 1e-12);
   EXPECT_NEAR(p.s.p.tq[p.lower], -0.5 * fT, 1e-12);
@@ -83,8 +83,8 @@ TEST(ContactLaw, CoulombCapLimitsTheTangentialForceAndFlagsSliding) {
   const double fN = kKn * 0.01;
   EXPECT_NEAR(std::abs(p.s.p.fx[p.upper]), mu * fN, 1e-12);
   EXPECT_LT(p.s.p.fx[p.upper], 0.0);
-  EXPECT_EQ(p.nl.contact.sliding[0], 1);
-  EXPECT_NEAR(std::abs(p.nl.contact.xi[0]), mu * fN / kKt, 1e-15) << "spring reset to the cap";
+  EXPECT_EQ(p.nl.pairs[0].sliding, 1);
+  EXPECT_NEAR(std::abs(p.nl.xi[0]), mu * fN / kKt, 1e-15) << "spring reset to the cap";
 }
 
 TEST(ContactLaw, RollingWithoutSlipLoadsNoSpring) {
@@ -92,7 +92,7 @@ TEST(ContactLaw, RollingWithoutSlipLoadsNoSpring) {
   // vanishes when w = -vx / R: u_T = 0 and no tangential force.
   const double vx = 1.0;
   SlidingPair p(vx, 0.5, 1e-3, -vx / 0.5);
-  EXPECT_NEAR(p.nl.contact.xi[0], 0.0, 1e-15);
+  EXPECT_NEAR(p.nl.xi[0], 0.0, 1e-15);
   EXPECT_NEAR(p.s.p.fx[p.upper], 0.0, 1e-12);
 }
 
@@ -122,14 +122,14 @@ TEST(ContactLaw, TangentialHistoryTurnsWithTheContact) {
 
 TEST(ContactLaw, HistoryIsErasedWhenDisksSeparate) {
   SlidingPair p(1.0, 0.5, 1e-4);
-  ASSERT_NE(p.nl.contact.xi[0], 0.0);
+  ASSERT_NE(p.nl.xi[0], 0.0);
   p.s.p.y[p.upper] += 0.02;  // apart, but still within the skin
   forcePass(p.s, p.nl, ContactLaw{kKn, kKt, 0.5}, 1e-4);
-  EXPECT_EQ(p.nl.contact.xi[0], 0.0);
+  EXPECT_EQ(p.nl.xi[0], 0.0);
   p.s.p.y[p.upper] -= 0.02;  // touching again: a new contact starts from zero
   p.s.p.vx[p.upper] = 0;
   forcePass(p.s, p.nl, ContactLaw{kKn, kKt, 0.5}, 1e-4);
-  EXPECT_EQ(p.nl.contact.xi[0], 0.0);
+  EXPECT_EQ(p.nl.xi[0], 0.0);
   EXPECT_NEAR(p.s.p.fx[p.upper], 0.0, 1e-12);
 }
 
@@ -137,8 +137,7 @@ TEST(ContactLaw, FrictionlessKeepsNoTangentialStateAndNoTorques) {
   State s = placeDisks({{10, 10, 0.5}, {10.3, 10.9, 0.5}});
   NeighborList nl;
   nl.rebuild(s, 0.3, false);
-  EXPECT_TRUE(nl.contact.xi.empty());
-  EXPECT_TRUE(nl.contact.sliding.empty());
+  EXPECT_TRUE(nl.xi.empty());
   s.p.vx[0] = 3.0;
   forcePass(s, nl, ContactLaw{kKn, kKt, 0}, 1e-3);
   forcePass(s, nl, ContactLaw{kKn, kKt, 0}, 1e-3);
@@ -174,8 +173,8 @@ TEST(ContactLaw, NewtonsThirdLawForForcesAndAngularMomentum) {
   double expected = 0;
   size_t sliding = 0;
   for (size_t k = 0; k < nl.pairCount(); ++k) {
-    expected -= (nl.contact.fn[k] / kKn) * (-kKt * nl.contact.xi[k]);
-    sliding += nl.contact.sliding[k];
+    expected -= (nl.pairs[k].fn / kKn) * (-kKt * nl.xi[k]);
+    sliding += nl.pairs[k].sliding;
   }
   ASSERT_GT(scale, 1.0);
   ASSERT_GT(sliding, 0u) << "the check should include sliding contacts";
@@ -198,7 +197,7 @@ TEST(Drag, IsolatedDiskInTheAffineFlowFeelsNoForce) {
   std::vector<int> contacts(s.p.size(), 0);
   for (size_t i = 0; i + 1 < nl.start.size(); ++i)
     for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
-      if (nl.contact.fn[k] > 0) ++contacts[i], ++contacts[nl.partner[k]];
+      if (nl.pairs[k].fn > 0) ++contacts[i], ++contacts[nl.pairs[k].partner];
   int checked = 0;
   for (size_t i = 0; i < s.p.size(); ++i) {
     if (!s.p.isFree(i) || contacts[i]) continue;

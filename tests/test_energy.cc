@@ -61,12 +61,12 @@ TEST(EnergyIdentity, SlidingContactsDissipate) {
     sim.advance(1);
     for (size_t i = 0; i + 1 < nl.start.size(); ++i)
       for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
-        if (nl.contact.fn[k] <= 0 || !nl.contact.sliding[k]) continue;
-        const int32_t j = nl.partner[k];
+        if (nl.pairs[k].fn <= 0 || !nl.pairs[k].sliding) continue;
+        const int32_t j = nl.pairs[k].partner;
         const auto u =
-            relativeVelocity(s.p.vx[j] - s.p.vx[i], s.p.vy[j] - s.p.vy[i], nl.contact.nx[k],
-                             nl.contact.ny[k], s.p.R[i] * s.p.w[i] + s.p.R[j] * s.p.w[j]);
-        const double power = -u.tangential * (-kt * nl.contact.xi[k]);
+            relativeVelocity(s.p.vx[j] - s.p.vx[i], s.p.vy[j] - s.p.vy[i], nl.pairs[k].nx,
+                             nl.pairs[k].ny, s.p.R[i] * s.p.w[i] + s.p.R[j] * s.p.w[j]);
+        const double power = -u.tangential * (-kt * nl.xi[k]);
         ++sliding;
         if (power < 0)
           ++negative, negativePower -= power;

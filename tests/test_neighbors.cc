@@ -33,7 +33,7 @@ std::set<std::pair<int32_t, int32_t>> idPairs(const State& s, const NeighborList
   std::set<std::pair<int32_t, int32_t>> out;
   for (size_t i = 0; i + 1 < nl.start.size(); ++i)
     for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
-      const int32_t a = s.p.id[i], b = s.p.id[nl.partner[k]];
+      const int32_t a = s.p.id[i], b = s.p.id[nl.pairs[k].partner];
       out.insert({std::min(a, b), std::max(a, b)});
     }
   return out;
@@ -78,7 +78,7 @@ TEST(NeighborList, PairsPointForwardAndStayInsideTheirStrip) {
   for (size_t r = 0; r < nl.rows(); ++r)
     for (int32_t i = nl.rowStart[r]; i < nl.rowStart[r + 1]; ++i)
       for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
-        const int32_t j = nl.partner[k];
+        const int32_t j = nl.pairs[k].partner;
         EXPECT_GT(j, i);
         const int32_t rowEnd = nl.rowStart[std::min(r + 2, nl.rows())];
         EXPECT_LT(j, rowEnd);
@@ -94,11 +94,11 @@ TEST(NeighborList, ContactStateSurvivesRebuildAndReordering) {
   auto key = [](int32_t a, int32_t b) { return 1.0 + std::min(a, b) * 1000.0 + std::max(a, b); };
   for (size_t i = 0; i + 1 < nl.start.size(); ++i)
     for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
-      const int32_t a = s.p.id[i], b = s.p.id[nl.partner[k]];
-      nl.contact.fn[k] = key(a, b);
-      nl.contact.xi[k] = -key(a, b);
-      nl.contact.nx[k] = a < b ? 1.0 : -1.0;
-      nl.contact.ny[k] = 0.0;
+      const int32_t a = s.p.id[i], b = s.p.id[nl.pairs[k].partner];
+      nl.pairs[k].fn = key(a, b);
+      nl.xi[k] = -key(a, b);
+      nl.pairs[k].nx = a < b ? 1.0 : -1.0;
+      nl.pairs[k].ny = 0.0;
     }
   // Shuffle the geometry slightly so cells and order change, then rebuild.
   Rng rng(9);
@@ -108,12 +108,12 @@ TEST(NeighborList, ContactStateSurvivesRebuildAndReordering) {
   size_t carried = 0;
   for (size_t i = 0; i + 1 < nl.start.size(); ++i)
     for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
-      if (nl.contact.fn[k] == 0) continue;
-      const int32_t a = s.p.id[i], b = s.p.id[nl.partner[k]];
+      if (nl.pairs[k].fn == 0) continue;
+      const int32_t a = s.p.id[i], b = s.p.id[nl.pairs[k].partner];
       ++carried;
-      EXPECT_EQ(nl.contact.fn[k], key(a, b));
-      EXPECT_EQ(nl.contact.xi[k], -key(a, b));
-      EXPECT_EQ(nl.contact.nx[k], a < b ? 1.0 : -1.0) << "normal must turn with the owner";
+      EXPECT_EQ(nl.pairs[k].fn, key(a, b));
+      EXPECT_EQ(nl.xi[k], -key(a, b));
+      EXPECT_EQ(nl.pairs[k].nx, a < b ? 1.0 : -1.0) << "normal must turn with the owner";
     }
   EXPECT_GT(carried, 100u);
 }

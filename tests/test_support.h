@@ -74,7 +74,7 @@ inline double bodyPower(const State& s) {
 // Elastic energy of the normal springs of the stored contacts.
 inline double normalElasticEnergy(const NeighborList& nl, double kn) {
   double e = 0;
-  for (double f : nl.contact.fn) e += 0.5 * f * f / kn;
+  for (const PairState& pk : nl.pairs) e += 0.5 * pk.fn * pk.fn / kn;
   return e;
 }
 

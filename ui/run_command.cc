@@ -281,7 +281,9 @@ int Run::finish() {
   cost.threads = sim_->threads();
   const json summary = summaryJson(scene_, steady, cost, sim_->warnings());
   writeFileAtomically(path("summary.json"), summary.dump(2) + "\n");
-  writeExtendedXyz(path("final.xyz"), *sim_->snapshot());
+  const auto snapshot = sim_->snapshot();
+  writeExtendedXyz(path("final.xyz"), *snapshot);
+  writeContacts(path("final.contacts"), *snapshot);
   checkpoint();
 
   auto show = [&](const char* name) {

@@ -117,6 +117,11 @@ Scene loadPreset(const std::string& path) {
     const auto at = what.find("parse error");
     throw PresetError(path +
                       ": not valid JSON: " + (at == std::string::npos ? what : what.substr(at)));
+  } catch (const json::exception& e) {  // e.g. 1e400: too large for a double
+    const std::string what = e.what();
+    const auto at = what.find("] ");
+    throw PresetError(path + ": not a usable JSON number: " +
+                      (at == std::string::npos ? what : what.substr(at + 2)));
   }
   std::string stem = path.substr(path.find_last_of('/') + 1);
   if (stem.size() > 5 && stem.substr(stem.size() - 5) == ".json") stem.resize(stem.size() - 5);
@@ -135,6 +140,8 @@ void applyOverride(Scene& s, const std::string& assignment) {
     v = json::parse(text);
   } catch (const json::parse_error&) {
     v = text;  // a bare word: a string
+  } catch (const json::exception&) {
+    throw PresetError("--set " + assignment + ": not a usable number");
   }
   json j = json::object();
   j[key] = v;

@@ -123,4 +123,44 @@ Snapshot readExtendedXyz(const std::string& path) {
   return s;
 }
 
+void writeContacts(const std::string& path, const Snapshot& s) {
+  std::ostringstream o;
+  o.precision(17);
+  o << "# i j fn ft nx ny sliding (ids of the XYZ file; force on j from i = fn n + ft t)\n";
+  for (const auto& c : s.contacts)
+    o << c.i << ' ' << c.j << ' ' << c.fn << ' ' << c.ft << ' ' << c.nx << ' ' << c.ny << ' '
+      << (c.sliding ? 1 : 0) << "\n";
+  writeFileAtomically(path, o.str());
+}
+
+void readContacts(const std::string& path, Snapshot& s) {
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error("cannot open '" + path + "'");
+  std::string line;
+  size_t number = 0;
+  s.contacts.clear();
+  while (std::getline(f, line)) {
+    ++number;
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream in(line);
+    SnapshotContact c{};
+    int sliding = 0;
+    if (!(in >> c.i >> c.j >> c.fn >> c.ft >> c.nx >> c.ny >> sliding))
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": expected 7 columns");
+    if (c.i < 0 || c.j < 0 || static_cast<size_t>(c.i) >= s.size() ||
+        static_cast<size_t>(c.j) >= s.size())
+      throw std::runtime_error(path + ":" + std::to_string(number) + ": particle id out of range");
+    c.sliding = sliding != 0;
+    s.contacts.push_back(c);
+  }
+}
+
+std::string contactsPathFor(const std::string& xyzPath) {
+  const std::string ext = ".xyz";
+  if (xyzPath.size() > ext.size() &&
+      xyzPath.compare(xyzPath.size() - ext.size(), ext.size(), ext) == 0)
+    return xyzPath.substr(0, xyzPath.size() - ext.size()) + ".contacts";
+  return xyzPath + ".contacts";
+}
+
 }  // namespace shearlab

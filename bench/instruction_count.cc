@@ -1,0 +1,30 @@
+// Repeatable cost figure: instructions per particle-step of the shear step, counted by
+// callgrind over measuredSteps() only (preparation excluded). Usage, see docs/benchmarks.md:
+//   valgrind --tool=callgrind --toggle-collect='*measuredSteps*' \
+//     ./build/bench/shearlab_instructions N FRICTION STEPS
+#include <cstdio>
+#include <cstdlib>
+
+#include "bench_states.h"
+
+namespace shearlab::bench {
+__attribute__((noinline)) void measuredSteps(Simulation& sim, int steps) {
+  for (int k = 0; k < steps; ++k) sim.step();
+}
+}  // namespace shearlab::bench
+
+int main(int argc, char** argv) {
+  if (argc != 4) {
+    std::fprintf(stderr, "usage: %s N FRICTION(0|1) STEPS\n", argv[0]);
+    return 2;
+  }
+  const long N = std::atol(argv[1]);
+  const double mu = std::atoi(argv[2]) ? 0.5 : 0.0;
+  const int steps = std::atoi(argv[3]);
+  auto sim = shearlab::bench::shearedState(N, mu, 1);
+  shearlab::bench::measuredSteps(*sim, steps);
+  std::printf("grains %zu steps %d particle-steps %.0f rebuilds %ld\n", sim->state().p.size(),
+              steps, static_cast<double>(sim->state().p.size()) * steps,
+              static_cast<long>(sim->neighbors().builds));
+  return 0;
+}

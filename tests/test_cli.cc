@@ -1,0 +1,249 @@
+// End-to-end runs of the `shearlab` binary: the files a run writes, their names and shapes;
+// bad input refused before any work; interruption by SIGINT / SIGTERM and resumption to a
+// result identical to an uninterrupted run.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "engine/io/observable_log.h"
+#include "engine/io/xyz.h"
+
+namespace shearlab {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::string kBinary = SHEARLAB_BINARY;
+
+struct Result {
+  int code;
+  std::string err;
+};
+
+std::string scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("shearlab_cli_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  return (dir / name).string();
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+// Runs the binary with arguments, capturing stderr; stdout is discarded.
+Result run(const std::vector<std::string>& args) {
+  const std::string err = scratch("stderr.txt");
+  std::string cmd = kBinary;
+  for (const auto& a : args) cmd += " '" + a + "'";
+  cmd += " > /dev/null 2> '" + err + "'";
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(err)};
+}
+
+std::string writePreset(const std::string& name, const std::string& content) {
+  const std::string path = scratch(name);
+  std::ofstream(path) << content;
+  return path;
+}
+
+// A tiny scene that runs in a second or two.
+const char kTiny[] = R"({"description": "tiny test scene", "N": 120, "mu_p": 0.5, "J": 0.05,
+  "strain": 0.6, "preparation": "direct", "sample_every": 0.05, "transient_block": 0.2,
+  "error_block": 0.1, "bulk_margin": 1.0, "seed": 5})";
+
+TEST(Cli, RunWritesLogSummaryAndFinalState) {
+  const std::string preset = writePreset("tiny.json", kTiny), out = scratch("run1");
+  fs::remove_all(out);
+  const Result r = run({"run", preset, "--out", out, "--threads", "1"});
+  ASSERT_EQ(r.code, 0) << r.err;
+
+  // Log: a header, then one valid JSON object per sample with the physics.md names.
+  const LogContents log = readObservableLog(out + "/observables.jsonl");
+  EXPECT_EQ(log.header.at("scene"), "tiny");
+  EXPECT_EQ(log.header.at("parameters").at("N"), 120);
+  for (const char* key : {"version", "scene_hash", "units", "observables"})
+    EXPECT_TRUE(log.header.contains(key)) << key;
+  for (const char* key : {"N", "mu_p", "J", "Delta", "strain", "seed"})
+    EXPECT_TRUE(log.header.at("parameters").contains(key)) << key;
+  EXPECT_EQ(log.samples.size(), 12u);  // 0.6 strain / 0.05
+  std::ifstream lines(out + "/observables.jsonl");
+  std::string line;
+  std::getline(lines, line);
+  std::getline(lines, line);
+  const json first = json::parse(line);
+  for (const char* key : {"mu", "phi", "J", "L", "L_T", "L_R", "chi", "z", "P_ext", "D_visc",
+                          "D_slid", "D_roll", "energy_residual", "overlap_max", "strain"})
+    EXPECT_TRUE(first.contains(key)) << key;
+
+  // Summary: {"mean", "error"} per observable, the residual and the cost.
+  const json summary = json::parse(slurp(out + "/summary.json"));
+  for (const char* key :
+       {"mu", "phi", "J", "L", "L_T", "L_R", "chi", "z", "P_ext", "D_visc", "D_slid", "D_roll"}) {
+    ASSERT_TRUE(summary.contains(key)) << key;
+    EXPECT_TRUE(summary[key].contains("mean")) << key;
+    EXPECT_TRUE(summary[key].contains("error")) << key;
+  }
+  EXPECT_TRUE(summary.at("energy_residual").is_number());
+  EXPECT_GT(summary.at("particle_steps_per_s").get<double>(), 0.0);
+  EXPECT_GT(summary.at("cost").at("wall_seconds").get<double>(), 0.0);
+  EXPECT_EQ(summary.at("scene_hash"), log.header.at("scene_hash"));
+
+  // Final state: every grain, readable back, with its contacts beside it.
+  Snapshot s = readExtendedXyz(out + "/final.xyz");
+  EXPECT_EQ(s.size(), log.header.at("derived").at("grains").get<size_t>());
+  size_t free = 0;
+  for (uint8_t k : s.kind) free += k == 0;
+  EXPECT_EQ(free, 120u);
+  readContacts(contactsPathFor(out + "/final.xyz"), s);
+  EXPECT_GT(s.contacts.size(), 50u);
+  EXPECT_TRUE(fs::exists(out + "/checkpoint.bin"));
+}
+
+TEST(Cli, BadPresetIsRefusedBeforeAnyWork) {
+  const std::string preset = writePreset("bad.json", R"({"N": 120, "mu_p": -0.5})");
+  const std::string out = scratch("bad_out");
+  fs::remove_all(out);
+  const Result r = run({"run", preset, "--out", out});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("field 'mu_p' must be a number in [0, 100], got -0.5"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(out)) << "nothing should be written";
+  EXPECT_EQ(run({"run", scratch("missing.json")}).code, 2);
+  EXPECT_EQ(run({"run", preset, "--bogus"}).code, 2);
+  EXPECT_EQ(run({"frobnicate"}).code, 2);
+}
+
+TEST(Cli, RefusesToOverwriteARunWithoutForce) {
+  const std::string preset = writePreset("tiny2.json", kTiny), out = scratch("run_twice");
+  fs::remove_all(out);
+  ASSERT_EQ(run({"run", preset, "--out", out, "--set", "strain=0.1"}).code, 0);
+  const Result again = run({"run", preset, "--out", out});
+  EXPECT_EQ(again.code, 2);
+  EXPECT_NE(again.err.find("already holds a run"), std::string::npos) << again.err;
+  EXPECT_EQ(run({"run", preset, "--out", out, "--force", "--set", "strain=0.1"}).code, 0);
+}
+
+TEST(Cli, RefusesScenesThatDoNotFitInMemory) {
+  const std::string preset = writePreset("huge.json", R"({"N": 40000000})");
+  const Result r = run({"run", preset, "--out", scratch("huge_out")});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("would need about"), std::string::npos) << r.err;
+}
+
+// Starts a run in the background and returns its pid.
+pid_t startRun(const std::vector<std::string>& args, const std::string& errFile) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::vector<char*> argv;
+    argv.push_back(const_cast<char*>(kBinary.c_str()));
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    freopen("/dev/null", "w", stdout);
+    freopen(errFile.c_str(), "w", stderr);
+    execv(kBinary.c_str(), argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// Empty when equal, else where the two files first differ.
+std::string firstDifference(const std::string& a, const std::string& b) {
+  const std::string x = slurp(a), y = slurp(b);
+  if (x == y) return "";
+  size_t k = 0;
+  while (k < x.size() && k < y.size() && x[k] == y[k]) ++k;
+  const size_t line = static_cast<size_t>(std::count(x.begin(), x.begin() + k, '\n')) + 1;
+  return a + " and " + b + " differ from byte " + std::to_string(k) + " (line " +
+         std::to_string(line) + "; sizes " + std::to_string(x.size()) + ", " +
+         std::to_string(y.size()) + ")";
+}
+
+size_t logLines(const std::string& path) {
+  std::ifstream f(path);
+  return static_cast<size_t>(
+      std::count(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>(), '\n'));
+}
+
+void interruptAndResume(int signal, int expectedCode) {
+  const std::string preset = writePreset("longer.json", kTiny);
+  const std::string ref = scratch("ref_" + std::to_string(signal)),
+                    cut = scratch("cut_" + std::to_string(signal));
+  fs::remove_all(ref);
+  fs::remove_all(cut);
+  const std::vector<std::string> extra = {"--threads", "1", "--set", "strain=3"};
+  std::vector<std::string> a = {"run", preset, "--out", ref};
+  a.insert(a.end(), extra.begin(), extra.end());
+  ASSERT_EQ(run(a).code, 0);
+
+  std::vector<std::string> b = {"run", preset, "--out", cut};
+  b.insert(b.end(), extra.begin(), extra.end());
+  const pid_t pid = startRun(b, scratch("cut_err.txt"));
+  // Wait until some samples are logged, then interrupt mid-run.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (logLines(cut + "/observables.jsonl") < 10 && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  kill(pid, signal);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), expectedCode) << slurp(scratch("cut_err.txt"));
+  EXPECT_NE(slurp(scratch("cut_err.txt")).find("--resume"), std::string::npos);
+  ASSERT_TRUE(fs::exists(cut + "/checkpoint.bin"));
+  // Every line of the interrupted log is valid JSON.
+  EXPECT_NO_THROW(readObservableLog(cut + "/observables.jsonl"));
+  const size_t linesAtStop = logLines(cut + "/observables.jsonl");
+  EXPECT_LT(linesAtStop, logLines(ref + "/observables.jsonl")) << "stopped too late to test";
+
+  const Result resumed = run({"run", "--resume", cut, "--threads", "2"});
+  ASSERT_EQ(resumed.code, 0) << resumed.err;
+  EXPECT_EQ(firstDifference(cut + "/observables.jsonl", ref + "/observables.jsonl"), "");
+  EXPECT_EQ(firstDifference(cut + "/final.xyz", ref + "/final.xyz"), "");
+  json a1 = json::parse(slurp(ref + "/summary.json")),
+       b1 = json::parse(slurp(cut + "/summary.json"));
+  a1.erase("cost"), b1.erase("cost"), a1.erase("particle_steps_per_s"),
+      b1.erase("particle_steps_per_s");
+  EXPECT_TRUE(a1 == b1) << "summaries differ beyond their cost";
+}
+
+TEST(Cli, SigintCheckpointsAndResumeIsBitIdentical) {
+  interruptAndResume(SIGINT, 130);
+}
+TEST(Cli, SigtermCheckpointsAndResumeIsBitIdentical) {
+  interruptAndResume(SIGTERM, 143);
+}
+
+TEST(Cli, ResumeRefusesAFolderOfAnotherScene) {
+  const std::string preset = writePreset("tiny3.json", kTiny), out = scratch("mismatch");
+  fs::remove_all(out);
+  ASSERT_EQ(run({"run", preset, "--out", out, "--set", "strain=0.1"}).code, 0);
+  // Replace the log header's scene hash as if the folder held another scene.
+  std::string log = slurp(out + "/observables.jsonl");
+  const json header = json::parse(log.substr(0, log.find('\n')));
+  const std::string hash = header.at("scene_hash");
+  log.replace(log.find(hash), hash.size(), std::string(hash.size(), '0'));
+  std::ofstream(out + "/observables.jsonl") << log;
+  const Result r = run({"run", "--resume", out});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("belongs to scene"), std::string::npos) << r.err;
+  // A corrupt checkpoint is detected by its checksum.
+  std::string ck = slurp(out + "/checkpoint.bin");
+  ck[ck.size() / 2] ^= 0x5a;
+  std::ofstream(out + "/checkpoint.bin", std::ios::binary) << ck;
+  const Result c = run({"run", "--resume", out, "--force"});
+  EXPECT_EQ(c.code, 2);
+  EXPECT_NE(c.err.find("checksum"), std::string::npos) << c.err;
+}
+
+}  // namespace
+}  // namespace shearlab
