@@ -5,13 +5,15 @@
 #include <iterator>
 #include <map>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
 namespace shearlab::bench {
 
-Scene benchScene(int64_t N, double mu) {
+Scene benchScene(int64_t N, double mu, double aspect) {
   Scene s;
+  s.aspect = aspect;
   s.name = "bench";
   s.N = N;
   s.mu_p = mu;
@@ -25,15 +27,16 @@ Scene benchScene(int64_t N, double mu) {
   return s;
 }
 
-std::unique_ptr<Simulation> shearedState(int64_t N, double mu, int threads) {
-  static std::map<std::pair<int64_t, double>, std::vector<char>> cache;
-  const Scene scene = benchScene(N, mu);
-  auto& saved = cache[{N, mu}];
+std::unique_ptr<Simulation> shearedState(int64_t N, double mu, int threads, double aspect) {
+  static std::map<std::tuple<int64_t, double, double>, std::vector<char>> cache;
+  const Scene scene = benchScene(N, mu, aspect);
+  auto& saved = cache[{N, mu, aspect}];
   // SHEARLAB_BENCH_CACHE=DIR keeps prepared states on disk (e.g. to skip preparation when
   // counting instructions under valgrind).
   const char* dir = std::getenv("SHEARLAB_BENCH_CACHE");
   const std::string file = dir ? std::string(dir) + "/state_" + std::to_string(N) + "_" +
-                                     std::to_string(static_cast<int>(mu * 100)) + ".bin"
+                                     std::to_string(static_cast<int>(mu * 100)) + "_" +
+                                     std::to_string(static_cast<int>(aspect * 1000)) + ".bin"
                                : "";
   if (saved.empty() && dir) {
     std::ifstream f(file, std::ios::binary);

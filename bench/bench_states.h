@@ -8,8 +8,10 @@
 
 namespace shearlab::bench {
 
-Scene benchScene(int64_t N, double mu);
-// A copy of the prepared, sheared state for (N, mu), running on `threads` threads.
-std::unique_ptr<Simulation> shearedState(int64_t N, double mu, int threads);
+// aspect = L_x / H: 1 for square boxes; N / 1000 keeps the gap of N = 1000 (same wall fraction
+// and local structure at every N, so the per-particle cost shows cache effects only).
+Scene benchScene(int64_t N, double mu, double aspect = 1.0);
+// A copy of the prepared, sheared state for (N, mu, aspect), running on `threads` threads.
+std::unique_ptr<Simulation> shearedState(int64_t N, double mu, int threads, double aspect = 1.0);
 
 }  // namespace shearlab::bench

@@ -33,6 +33,27 @@ BENCHMARK(BM_ShearStep)
     ->UseRealTime()
     ->Unit(benchmark::kMicrosecond);
 
+// Cost per particle-step against system size at a fixed gap (aspect = N / 1000), so that the
+// local structure and the wall fraction are the same at every N: what changes is only how
+// much memory the step streams through. Frictional, one thread.
+void BM_SizeScaling(benchmark::State& state) {
+  const int64_t N = state.range(0);
+  auto sim = shearedState(N, 0.5, 1, static_cast<double>(N) / 1000.0);
+  const double grains = static_cast<double>(sim->state().p.size());
+  for (auto _ : state) sim->step();
+  state.counters["particle_steps_per_s"] = benchmark::Counter(
+      grains * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["pairs_per_grain"] = static_cast<double>(sim->neighbors().pairCount()) / grains;
+}
+BENCHMARK(BM_SizeScaling)
+    ->Arg(1000)
+    ->Arg(4000)
+    ->Arg(16000)
+    ->Arg(64000)
+    ->ArgName("N")
+    ->UseRealTime()
+    ->Unit(benchmark::kMicrosecond);
+
 // The saving of switching friction off on the very same configuration: the frictional state
 // stepped with mu_p = 0.5 and with mu_p = 0 (no tangential springs, no torques).
 void BM_FrictionModule(benchmark::State& state) {

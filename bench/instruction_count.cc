@@ -1,6 +1,6 @@
 // Repeatable cost figure: instructions per particle-step of the shear step, counted by
 // callgrind over measuredSteps() only (preparation excluded). Usage, see docs/benchmarks.md:
-//   valgrind --tool=callgrind --toggle-collect='*measuredSteps*' \
+//   valgrind --tool=callgrind --toggle-collect='*measuredSteps*'
 //     ./build/bench/shearlab_instructions N FRICTION STEPS
 #include <cstdio>
 #include <cstdlib>

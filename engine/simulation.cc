@@ -125,7 +125,13 @@ void Simulation::stepPreparation() {
     phase_ = Phase::Relax;  // gravity off: the pile unloads against the top wall's pressure
     phaseSteps_ = 0;
   } else {
-    const bool relaxed = maxOverlap() <= 20 * scene_.Delta;
+    // Relaxed once the overlaps are those of the imposed pressure, or once everything has come
+    // to rest (friction can lock some larger overlaps in): speeds below 3% of p D/(eta0 c_d),
+    // the speed at which the pressure's force on one disk would drag it.
+    const double restSpeed = 0.03 * kPressure / translationalDrag();
+    const bool atRest = phaseSteps_ >= 1000 && rmsFreeSpeed() < restSpeed &&
+                        std::abs(state_.walls.topVy) < restSpeed;
+    const bool relaxed = maxOverlap() <= 20 * scene_.Delta || atRest;
     if (!relaxed && phaseSteps_ < budget) return;
     if (!relaxed) {
       std::ostringstream m;

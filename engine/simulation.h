@@ -59,6 +59,10 @@ class Simulation {
   // particles or the geometry cannot change: std::invalid_argument names them.
   void changeParameters(const Scene& next);
 
+  // Fault injection for tests of the guards: direct write access to the state. Nothing else
+  // may use it; everything else goes through step() and changeParameters().
+  State& stateForFaultInjection() { return state_; }
+
   // For tests: run n steps of whatever phase is current (samples are taken when due).
   void advance(int64_t steps);
   // Skip ahead: finish preparation now.

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 namespace shearlab {
 namespace {
@@ -28,6 +29,23 @@ MeanError blockMean(const std::vector<double>& v, size_t b, size_t e, size_t sub
   for (double m : means) var += (m - mean) * (m - mean);
   const double error = sub > 1 ? std::sqrt(var / (sub - 1) / sub) : INFINITY;
   return {mean, error};
+}
+
+// Least-squares slope of v against t, with its standard error.
+Estimate linearTrend(const std::vector<double>& t, const std::vector<double>& v) {
+  const size_t n = t.size();
+  double mt = 0, mv = 0;
+  for (size_t k = 0; k < n; ++k) mt += t[k], mv += v[k];
+  mt /= n, mv /= n;
+  double stt = 0, stv = 0;
+  for (size_t k = 0; k < n; ++k) stt += (t[k] - mt) * (t[k] - mt), stv += (t[k] - mt) * (v[k] - mv);
+  const double slope = stv / stt;
+  double rss = 0;
+  for (size_t k = 0; k < n; ++k) {
+    const double r = v[k] - mv - slope * (t[k] - mt);
+    rss += r * r;
+  }
+  return {slope, std::sqrt(rss / (n - 2) / stt)};
 }
 
 size_t firstAtOrAfter(const std::vector<Sample>& s, double strain) {
@@ -113,6 +131,33 @@ SteadyState estimateWindow(const std::vector<Sample>& s, double fromStrain, doub
   for (size_t k = first; k < s.size(); ++k)
     P += s[k].P_ext, Dv += s[k].D_visc, Ds += s[k].D_slid, Dr += s[k].D_roll;
   out.energyResidual = std::abs(P - Dv - Ds - Dr) / P;
+  if (nb >= 3) {
+    for (size_t c = 0; c < names.size(); ++c) {
+      const std::string name = names[c].first;
+      if (name != "H" && name != "phi" && name != "mu") continue;
+      std::vector<double> t, v;
+      for (size_t q = 0; q < nb; ++q) {
+        double sum = 0, strain = 0;
+        size_t used = 0;
+        for (size_t k = q * n / nb; k < (q + 1) * n / nb; ++k)
+          if (std::isfinite(columns[c][k]))
+            sum += columns[c][k], strain += s[first + k].strain, ++used;
+        if (used) t.push_back(strain / used), v.push_back(sum / used);
+      }
+      if (t.size() < 3) continue;
+      const Estimate slope = linearTrend(t, v);
+      out.drift[name] = slope;
+      const double change = slope.mean * length;
+      if (std::abs(slope.mean) > 3 * slope.error) {
+        std::ostringstream m;
+        m.precision(3);
+        m << name << " still drifts over the steady window: " << change << " over " << length
+          << " strain (trend " << slope.mean << " +- " << slope.error
+          << " per strain); run longer for steady values";
+        out.driftWarnings.push_back(m.str());
+      }
+    }
+  }
   return out;
 }
 

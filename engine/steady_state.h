@@ -25,6 +25,10 @@ struct SteadyState {
   double blockStrain = 0;
   std::map<std::string, Estimate> values;  // every numeric Sample field
   double energyResidual = 0;               // |<P_ext> - <D_visc> - <D_slid> - <D_roll>| / <P_ext>
+  // Linear trend per unit strain of the block means of H, phi and mu over the window, with its
+  // standard error: a slow drift that the block test cannot see shows up here.
+  std::map<std::string, Estimate> drift;
+  std::vector<std::string> driftWarnings;  // trends beyond 3 standard errors
 };
 
 SteadyState analyseSteadyState(const std::vector<Sample>& samples, double transientBlock,

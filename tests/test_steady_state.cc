@@ -87,5 +87,28 @@ TEST(SteadyState, RmsObservablesAverageTheirSquares) {
   EXPECT_NEAR(st.values.at("L").mean, std::sqrt(5.0), 1e-12);
 }
 
+TEST(SteadyState, SlowDriftIsReportedNotHidden) {
+  // H grows by 0.05 per strain under noise 0.2: successive 2-strain blocks agree within 2 sigma
+  // (so the window starts early), but the trend over the window is flagged.
+  Rng rng(7);
+  std::vector<Sample> s;
+  for (int k = 1; k <= 800; ++k) {
+    Sample x;
+    x.strain = 0.05 * k;
+    x.H = 40 + 0.05 * x.strain + 0.2 * gaussian(rng);
+    x.mu = 0.4 + 0.01 * gaussian(rng);
+    x.P_ext = 1;
+    s.push_back(x);
+  }
+  const SteadyState st = analyseSteadyState(s, 2.0, 1.0);
+  ASSERT_TRUE(st.drift.count("H"));
+  EXPECT_NEAR(st.drift.at("H").mean, 0.05, 4 * st.drift.at("H").error);
+  ASSERT_FALSE(st.driftWarnings.empty());
+  EXPECT_NE(st.driftWarnings.front().find("H still drifts"), std::string::npos);
+  // Without the trend nothing is flagged.
+  for (auto& x : s) x.H -= 0.05 * x.strain;
+  EXPECT_TRUE(analyseSteadyState(s, 2.0, 1.0).driftWarnings.empty());
+}
+
 }  // namespace
 }  // namespace shearlab

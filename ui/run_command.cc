@@ -301,6 +301,7 @@ int Run::finish() {
               cost.particleStepsPerSecond(), cost.wallSeconds, cost.threads,
               cost.threads == 1 ? "" : "s");
   for (const auto& w : sim_->warnings()) std::printf("  warning: %s\n", w.c_str());
+  for (const auto& w : steady.driftWarnings) std::printf("  warning: %s\n", w.c_str());
   return kExitOk;
 }
 

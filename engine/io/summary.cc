@@ -38,6 +38,10 @@ json summaryJson(const Scene& scene, const SteadyState& steady, const RunCost& c
     j[name] = {{"mean", number(e.mean)}, {"error", number(e.error)}};
   }
   j["energy_residual"] = number(steady.energyResidual);
+  json drift = json::object();
+  for (const auto& [name, e] : steady.drift)
+    drift[name] = {{"per_strain", number(e.mean)}, {"error", number(e.error)}};
+  j["steady_state"]["drift"] = drift;
   j["particle_steps_per_s"] = cost.particleStepsPerSecond();
   j["cost"] = {{"wall_seconds", cost.wallSeconds},
                {"preparation_steps", cost.prepSteps},
@@ -46,7 +50,9 @@ json summaryJson(const Scene& scene, const SteadyState& steady, const RunCost& c
                {"particle_steps", cost.particleSteps()},
                {"particle_steps_per_s", cost.particleStepsPerSecond()},
                {"threads", cost.threads}};
-  j["warnings"] = warnings;
+  std::vector<std::string> all = warnings;
+  all.insert(all.end(), steady.driftWarnings.begin(), steady.driftWarnings.end());
+  j["warnings"] = all;
   return j;
 }
 
