@@ -14,17 +14,24 @@ __attribute__((noinline)) void measuredSteps(Simulation& sim, int steps) {
 }  // namespace shearlab::bench
 
 int main(int argc, char** argv) {
-  if (argc != 4) {
-    std::fprintf(stderr, "usage: %s N FRICTION(0|1) STEPS\n", argv[0]);
+  if (argc != 4 && argc != 5) {
+    std::fprintf(stderr, "usage: %s N FRICTION(0|1) STEPS [SKIN]\n", argv[0]);
     return 2;
   }
   const long N = std::atol(argv[1]);
   const double mu = std::atoi(argv[2]) ? 0.5 : 0.0;
   const int steps = std::atoi(argv[3]);
   auto sim = shearlab::bench::shearedState(N, mu, 1);
+  if (argc == 5) {
+    shearlab::Scene s = sim->scene();
+    s.skin = std::atof(argv[4]);
+    sim->changeParameters(s);
+  }
+  const long builds0 = static_cast<long>(sim->neighbors().builds);
   shearlab::bench::measuredSteps(*sim, steps);
-  std::printf("grains %zu steps %d particle-steps %.0f rebuilds %ld\n", sim->state().p.size(),
-              steps, static_cast<double>(sim->state().p.size()) * steps,
-              static_cast<long>(sim->neighbors().builds));
+  std::printf("grains %zu steps %d particle-steps %.0f rebuilds %ld pairs/grain %.3f\n",
+              sim->state().p.size(), steps, static_cast<double>(sim->state().p.size()) * steps,
+              static_cast<long>(sim->neighbors().builds) - builds0,
+              static_cast<double>(sim->neighbors().pairCount()) / sim->state().p.size());
   return 0;
 }

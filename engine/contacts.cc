@@ -61,7 +61,7 @@ void contactRow(const Kernel& K, int32_t begin, int32_t end, ContactPower& rowPo
       const int32_t j = pk.partner;
       const double Rj = R[j];
       const double fnOld = pk.fn;
-      double xik = Friction ? xis[k] : 0.0;
+      double xik = Friction && fnOld > 0 ? xis[k] : 0.0;  // new contacts start from zero
       if (Lagged && fnOld > 0) {
         const auto u = relativeVelocity(vx[j] - vxi, vy[j] - vyi, pk.nx, pk.ny,
                                         Friction ? Rj * w[j] + spinI : 0.0);

@@ -220,7 +220,7 @@ void placeDirect(State& st, const Scene& s, Rng& rng) {
   const Layout wallGrid = latticeFor(st.Lx, area / kPackedPhi, 0.0);
   const Layout freeGrid = latticeFor(st.Lx, area / s.initial_phi, 0.0);
   const int wallRows = static_cast<int>(std::floor(s.wall_thickness / wallGrid.dy - 1e-9)) + 1;
-  const size_t nWall = static_cast<size_t>(wallRows * wallGrid.columns);
+  const size_t nWall = static_cast<size_t>(wallRows) * static_cast<size_t>(wallGrid.columns);
   const auto d = drawDiameters(s, static_cast<size_t>(s.N) + 2 * nWall, rng);
   size_t next = 0;
   st.p = Particles{};

@@ -32,7 +32,7 @@ FieldSpec number(std::string name, Member Scene::*m, std::string unit, std::stri
 }
 
 template <typename Enum>
-FieldSpec choice(std::string name, Enum Scene::*m, std::vector<std::string> names,
+FieldSpec choice(std::string name, Enum Scene::*m, const std::vector<std::string>& names,
                  std::string description) {
   FieldSpec f;
   f.name = std::move(name);

@@ -8,6 +8,7 @@ add_executable(shearlab_tests
   test_energy.cc
   test_neighbors.cc
   test_presets.cc
+  test_stability.cc
   test_steady_state.cc
   test_walls.cc
 )
