@@ -16,6 +16,11 @@ ContactPower minus(ContactPower a, const ContactPower& b) {
 constexpr int64_t kPrepCheckEvery = 100;
 }  // namespace
 
+int recommendedThreads(size_t grains, int available) {
+  const int useful = static_cast<int>(grains / 3000);
+  return std::max(1, std::min(available, useful));
+}
+
 const char* phaseName(Phase p) {
   switch (p) {
     case Phase::Sediment:

@@ -18,6 +18,11 @@
 
 namespace shearlab {
 
+// Threads worth using for `grains` grains on a machine offering `available`: a step is too
+// short to share below a few thousand grains (the barriers cost more than they save, and on a
+// busy machine a descheduled thread stalls the others at every barrier).
+int recommendedThreads(size_t grains, int available);
+
 class Simulation {
  public:
   explicit Simulation(const Scene& scene, int threads = 1);

@@ -198,7 +198,7 @@ void Run::startNew() {
   std::error_code ec;
   fs::remove(path("checkpoint.bin"), ec);
   fs::remove(path("summary.json"), ec);
-  sim_ = std::make_unique<Simulation>(scene_, opt_.threads);
+  sim_ = std::make_unique<Simulation>(scene_, std::max(1, opt_.threads));
   log_.emplace(ObservableLog::create(path("observables.jsonl"), headerJson(scene_, *sim_)));
 }
 
@@ -239,7 +239,7 @@ void Run::resume() {
     throw BadInput("cannot resume: observables.jsonl is shorter than the checkpoint expects");
   BinaryReader reader(ck.payload.data(), ck.payload.size());
   try {
-    sim_ = Simulation::restore(scene_, reader, opt_.threads);
+    sim_ = Simulation::restore(scene_, reader, std::max(1, opt_.threads));
   } catch (const CheckpointError& e) {
     throw BadInput(std::string("cannot resume: ") + e.what());
   }
@@ -306,11 +306,12 @@ int Run::finish() {
 }
 
 int Run::execute() {
-  if (opt_.threads == 0) opt_.threads = omp_get_max_threads();
   if (opt_.resume.empty())
     startNew();
   else
     resume();
+  if (opt_.threads == 0)  // not given: as many as the system size makes worthwhile
+    sim_->setThreads(recommendedThreads(sim_->state().p.size(), omp_get_max_threads()));
   if (sim_->done()) {
     std::fprintf(stderr, "shearlab: the run in %s is already complete; rewriting its summary\n",
                  opt_.out.c_str());
