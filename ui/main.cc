@@ -1,9 +1,10 @@
-// shearlab command line: run | schema | version.
+// shearlab command line: run | render | schema | version.
 #include <cstdio>
 #include <string>
 #include <vector>
 
 #include "engine/version.h"
+#include "render_command.h"
 #include "run_command.h"
 #include "schema_command.h"
 
@@ -13,7 +14,10 @@ const char kHelp[] =
     "\n"
     "  shearlab run PRESET [--out DIR] [--set key=value]... [--threads N] [--force] [--quiet]\n"
     "      run a preset headless: DIR/observables.jsonl, summary.json, final.xyz, checkpoint.bin\n"
+    "      --frames [--frames-every STRAIN] [--size WxH] [--color MODE]: PNG frames in DIR/frames\n"
     "  shearlab run --resume DIR      continue an interrupted run exactly where it stopped\n"
+    "  shearlab render STATE.xyz --out FRAME.png [--color MODE] [--size WxH]\n"
+    "      one picture of a saved state (its contacts from STATE.contacts if present)\n"
     "  shearlab schema [--markdown]   every preset field with unit, default and allowed range\n"
     "  shearlab version\n";
 }
@@ -27,6 +31,7 @@ int main(int argc, char** argv) {
   const std::string command = args[0];
   args.erase(args.begin());
   if (command == "run") return shearlab::runCommand(args);
+  if (command == "render") return shearlab::renderCommand(args);
   if (command == "schema") return shearlab::schemaCommand(args);
   if (command == "version" || command == "--version") {
     std::printf("shearlab %s\n", shearlab::kVersion);

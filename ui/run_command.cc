@@ -25,6 +25,7 @@
 #include "engine/steady_state.h"
 #include "engine/version.h"
 #include "progress.h"
+#include "render/headless.h"
 #include "signals.h"
 
 namespace shearlab {
@@ -43,11 +44,16 @@ struct RunOptions {
   std::vector<std::string> sets;
   int threads = 0;
   bool force = false, quiet = false;
+  bool frames = false;
+  double framesEvery = 0.1;  // strain between frames
+  FrameSettings frame;
+  bool frameOptionsGiven = false;
 };
 
 const char kUsage[] =
     "usage: shearlab run PRESET [--out DIR] [--set key=value]... [--threads N] [--force] "
     "[--quiet]\n"
+    "                           [--frames [--frames-every STRAIN] [--size WxH] [--color MODE]]\n"
     "       shearlab run --resume DIR [--threads N] [--force]";
 
 RunOptions parseOptions(const std::vector<std::string>& args) {
@@ -68,7 +74,25 @@ RunOptions parseOptions(const std::vector<std::string>& args) {
       o.force = true;
     else if (a == "--quiet")
       o.quiet = true;
-    else if (a == "--threads") {
+    else if (a == "--frames")
+      o.frames = true;
+    else if (a == "--frames-every") {
+      const std::string v = value();
+      char* end = nullptr;
+      o.framesEvery = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end || !(o.framesEvery > 0) || o.framesEvery > 1e4)
+        throw BadInput("--frames-every must be a strain in (0, 10000], got " + v);
+      o.frameOptionsGiven = true;
+    } else if (a == "--size") {
+      const std::string v = value();
+      if (!parseFrameSize(v, o.frame.width, o.frame.height))
+        throw BadInput("--size must be WxH with sides in [" + std::to_string(kMinFrameSide) + ", " +
+                       std::to_string(kMaxFrameSide) + "], got " + v);
+      o.frameOptionsGiven = true;
+    } else if (a == "--color") {
+      o.frame.color = value();
+      o.frameOptionsGiven = true;
+    } else if (a == "--threads") {
       const std::string v = value();
       try {
         o.threads = std::stoi(v);
@@ -90,6 +114,12 @@ RunOptions parseOptions(const std::vector<std::string>& args) {
                                     : std::string("give either PRESET or --resume DIR\n") + kUsage);
   if (!o.resume.empty() && !o.sets.empty())
     throw BadInput("--set cannot change the scene of a run being resumed");
+  if (o.frameOptionsGiven && !o.frames)
+    throw BadInput("--frames-every, --size and --color need --frames");
+  if (o.frames) {
+    const std::string problem = checkFrameSettings(o.frame);
+    if (!problem.empty()) throw BadInput("--frames: " + problem);
+  }
   if (!o.resume.empty()) o.out = o.resume;
   if (o.out.empty()) o.out = "runs/" + fs::path(o.preset).stem().string();
   return o;
@@ -179,6 +209,9 @@ class Run {
     return priorSeconds_ + std::chrono::duration<double>(Clock::now() - started_).count();
   }
   std::string path(const char* name) const { return opt_.out + "/" + name; }
+  void startFrames();
+  void frameIfDue();
+  void finishFrames();
 
   RunOptions opt_;
   Scene scene_;
@@ -188,7 +221,62 @@ class Run {
   double priorSeconds_ = 0;
   double lastCheckpointStrain_ = -1;
   std::string lastCheckpointWhere_ = "none yet";
+  std::unique_ptr<Progress> progress_;
+  std::unique_ptr<FrameRecorder> frames_;
+  int64_t framesEverySteps_ = 0, nextFrameStep_ = 0;
 };
+
+// Frames at every `framesEvery` of shear strain, from the prepared state (strain 0) on; frame k
+// is the state after k * framesEverySteps shear steps, so a resumed run continues the series.
+// The settings are kept in DIR/frames/settings.json for --resume.
+void Run::startFrames() {
+  const std::string dir = path("frames"), settingsFile = dir + "/settings.json";
+  if (!opt_.resume.empty() && !opt_.frames && fs::exists(settingsFile)) {
+    const json j = json::parse(std::ifstream(settingsFile));
+    opt_.frames = true;
+    opt_.framesEvery = j.at("every");
+    opt_.frame.width = j.at("width");
+    opt_.frame.height = j.at("height");
+    opt_.frame.color = j.at("color");
+    const std::string problem = checkFrameSettings(opt_.frame);
+    if (!problem.empty()) throw BadInput("cannot continue the frames: " + problem);
+  }
+  if (!opt_.frames) return;
+  fs::create_directories(dir);
+  writeFileAtomically(settingsFile, json{{"every", opt_.framesEvery},
+                                         {"width", opt_.frame.width},
+                                         {"height", opt_.frame.height},
+                                         {"color", opt_.frame.color}}
+                                        .dump(2));
+  framesEverySteps_ =
+      std::max<int64_t>(1, std::llround(opt_.framesEvery / (scene_.gammaDot() * scene_.dt())));
+  const bool shearing = sim_->phase() == Phase::Shear || sim_->phase() == Phase::Done;
+  nextFrameStep_ = shearing ? (sim_->state().step / framesEverySteps_ + 1) * framesEverySteps_ : 0;
+  FrameRecorderOptions o;
+  o.firstIndex = nextFrameStep_ / framesEverySteps_;
+  Progress* progress = progress_.get();
+  o.onFirstWait = [progress] {
+    progress->message(
+        "shearlab: frames are written more slowly than the run steps; the run waits "
+        "for them (no frame is dropped)");
+  };
+  try {
+    frames_ = makePngFrameRecorder(dir, opt_.frame, o);
+  } catch (const FramesUnavailable& e) {
+    throw BadInput(std::string("--frames: ") + e.what());
+  }
+}
+
+void Run::frameIfDue() {
+  if (!frames_ || (sim_->phase() != Phase::Shear && sim_->phase() != Phase::Done)) return;
+  if (sim_->state().step < nextFrameStep_) return;
+  frames_->submit(sim_->snapshot());
+  nextFrameStep_ += framesEverySteps_;
+}
+
+void Run::finishFrames() {
+  if (frames_) frames_->finish();
+}
 
 void Run::startNew() {
   scene_ = loadPreset(opt_.preset);
@@ -318,7 +406,9 @@ int Run::execute() {
     return finish();
   }
   installStopHandlers();
-  Progress progress(!opt_.quiet, ::isatty(STDERR_FILENO) != 0);
+  progress_ = std::make_unique<Progress>(!opt_.quiet, ::isatty(STDERR_FILENO) != 0);
+  startFrames();
+  frameIfDue();  // a run resumed at the start of shear, or one prepared by a checkpoint
   auto lastCheckpoint = Clock::now();
   int64_t steps = 0;
   while (!sim_->done()) {
@@ -329,13 +419,13 @@ int Run::execute() {
       if (auto bad = checkState(*sim_)) return failNumerical(*bad);
       log_->write(s);
     }
+    frameIfDue();
     if (const int sig = stopSignal()) {
+      finishFrames();
       checkpoint();
-      progress.message("shearlab: stopped by signal " + std::to_string(sig) + " (" +
-                       sim_->status() +
-                       "); checkpoint written. Continue with: shearlab run "
-                       "--resume " +
-                       opt_.out);
+      progress_->message("shearlab: stopped by signal " + std::to_string(sig) + " (" +
+                         sim_->status() +
+                         "); checkpoint written. Continue with: shearlab run --resume " + opt_.out);
       return kExitInterrupted + (sig == SIGTERM ? 13 : 0);
     }
     if ((++steps & 255) == 0 &&
@@ -344,9 +434,10 @@ int Run::execute() {
       checkpoint();
       lastCheckpoint = Clock::now();
     }
-    progress.update(*sim_);
+    progress_->update(*sim_);
   }
-  progress.finish(*sim_);
+  finishFrames();
+  progress_->finish(*sim_);
   return finish();
 }
 

@@ -1,0 +1,24 @@
+// Factories of the built-in colour modes (registered by color_mode_registry.cc).
+#pragma once
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "color_mode.h"
+#include "rolling_clusters.h"
+
+namespace shearlab {
+
+std::unique_ptr<ColorMode> makeContactsMode();
+std::unique_ptr<ColorMode> makeNonaffineMode();
+std::unique_ptr<ColorMode> makeRotationMode();
+std::unique_ptr<ColorMode> makePlainMode();
+
+// Colours disks by the clusters `labeler` finds; `title` and `notes` say what they are.
+using ClusterLabeler = std::function<ClusterLabels(const Snapshot&)>;
+std::unique_ptr<ColorMode> makeClustersMode(std::string name, ClusterLabeler labeler,
+                                            std::string title, std::vector<std::string> notes);
+// The placeholder until rigid clusters exist: rolling-contact clusters.
+std::unique_ptr<ColorMode> makeRollingClustersMode();
+
+}  // namespace shearlab

@@ -1,0 +1,110 @@
+#include "disk_pass.h"
+
+#include <cstddef>
+
+namespace shearlab {
+namespace {
+
+const char kVertex[] = R"(#version 330 core
+layout(location = 0) in vec2 aCorner;  // a triangle around the unit circle
+layout(location = 1) in vec4 aDisk;    // x, y, radius, theta
+layout(location = 2) in vec4 aColor;
+uniform vec2 uScale, uOffset;
+uniform float uPixel;  // length units per pixel
+out vec2 vLocal;       // position relative to the centre, length units
+flat out vec4 vColor;
+flat out float vRadius;
+flat out vec2 vDirection;  // of the rotation tick; trigonometry once per disk, not per pixel
+void main() {
+  vLocal = aCorner * (aDisk.z + uPixel);  // one pixel of margin for the antialiased rim
+  gl_Position = vec4((aDisk.xy + vLocal) * uScale + uOffset, 0.0, 1.0);
+  vColor = aColor;
+  vRadius = aDisk.z;
+  vDirection = vec2(cos(aDisk.w), sin(aDisk.w));
+}
+)";
+
+const char kFragment[] = R"(#version 330 core
+in vec2 vLocal;
+flat in vec4 vColor;
+flat in float vRadius;
+flat in vec2 vDirection;
+uniform float uPixel;
+out vec4 fragColor;
+float coverage(float insideBy) { return clamp(insideBy / uPixel + 0.5, 0.0, 1.0); }
+void main() {
+  float R = vRadius, r = length(vLocal);  // the corners of the triangle are discarded
+  float disk = coverage(R - r);
+  if (disk <= 0.0) discard;
+  vec3 fill = vColor.rgb;
+  // Outline: 6% of R, between half a pixel and 1.5 pixels, darker than the fill.
+  float outlineWidth = clamp(0.06 * R / uPixel, 0.5, 1.5) * uPixel;
+  float outline = coverage(r - (R - outlineWidth));
+  // Tick from 0.35 R to 0.9 R along theta; the centre keeps the fill colour.
+  float along = dot(vLocal, vDirection);
+  float across = abs(dot(vLocal, vec2(-vDirection.y, vDirection.x)));
+  float halfWidth = max(0.08 * R, 0.6 * uPixel);
+  float tick = coverage(halfWidth - across) * coverage(along - 0.35 * R) * coverage(0.9 * R - along);
+  float luminance = dot(fill, vec3(0.2126, 0.7152, 0.0722));
+  vec3 ink = luminance > 0.45 ? fill * 0.3 : mix(fill, vec3(1.0), 0.75);
+  vec3 c = mix(fill, ink, tick);
+  c = mix(c, fill * 0.45, outline);
+  fragColor = vec4(c, vColor.a * disk);
+}
+)";
+
+}  // namespace
+
+DiskPass::DiskPass()
+    : program_("disk", kVertex, kFragment),
+      uScale_(program_.uniform("uScale")),
+      uOffset_(program_.uniform("uOffset")),
+      uPixel_(program_.uniform("uPixel")) {
+  glGenVertexArrays(1, &vao_);
+  glGenBuffers(1, &corners_);
+  glGenBuffers(1, &instances_);
+  glBindVertexArray(vao_);
+  // One triangle per disk, not a quad: llvmpipe's cost at 20,000 disks is per triangle (set-up
+  // and binning), and an equilateral triangle around the circle is a third faster overall.
+  const float corners[] = {0, 2, -1.7320508f, -1, 1.7320508f, -1};
+  glBindBuffer(GL_ARRAY_BUFFER, corners_);
+  glBufferData(GL_ARRAY_BUFFER, sizeof corners, corners, GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glBindBuffer(GL_ARRAY_BUFFER, instances_);
+  const GLsizei stride = sizeof(DiskInstance);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<void*>(offsetof(DiskInstance, x)));
+  glVertexAttribDivisor(1, 1);
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride,
+                        reinterpret_cast<void*>(offsetof(DiskInstance, rgba)));
+  glVertexAttribDivisor(2, 1);
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
+DiskPass::~DiskPass() {
+  glDeleteBuffers(1, &instances_);
+  glDeleteBuffers(1, &corners_);
+  glDeleteVertexArrays(1, &vao_);
+}
+
+void DiskPass::draw(const std::vector<DiskInstance>& disks, const WorldToClip& view) {
+  if (disks.empty()) return;
+  glUseProgram(program_.id());
+  glUniform2f(uScale_, view.scaleX, view.scaleY);
+  glUniform2f(uOffset_, view.offsetX, view.offsetY);
+  glUniform1f(uPixel_, view.unitsPerPixel);
+  glBindVertexArray(vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, instances_);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(disks.size() * sizeof(DiskInstance)), disks.data(),
+               GL_STREAM_DRAW);
+  glDrawArraysInstanced(GL_TRIANGLES, 0, 3, GLsizei(disks.size()));
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glUseProgram(0);
+}
+
+}  // namespace shearlab

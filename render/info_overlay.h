@@ -1,0 +1,19 @@
+// The text header of a frame: scene (preset) name, phase, strain, and the latest sample's
+// mu, phi, J and chi when the snapshot carries one.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "engine/snapshot.h"
+#include "scene_layout.h"
+
+struct ImDrawList;
+struct ImFont;
+
+namespace shearlab {
+
+std::vector<std::string> overlayLines(const Snapshot& s);
+void drawOverlay(ImDrawList& draw, ImFont& font, const std::vector<std::string>& lines,
+                 const FrameLayout& layout, float originX, float originY);
+
+}  // namespace shearlab

@@ -1,0 +1,18 @@
+// Rolling-contact clusters: connected components of the rolling (non-sliding) contacts among
+// free disks. A stand-in for pebble-game rigid clusters, which come later.
+#pragma once
+#include <vector>
+
+#include "engine/snapshot.h"
+
+namespace shearlab {
+
+struct ClusterLabels {
+  std::vector<int> label;  // per particle: cluster index, or -1 (walls, disks in no cluster)
+  std::vector<int> sizes;  // disks per cluster, largest first (index = label)
+};
+
+// Clusters of at least `minSize` disks (smaller components are labelled -1).
+ClusterLabels rollingContactClusters(const Snapshot& snap, int minSize = 2);
+
+}  // namespace shearlab

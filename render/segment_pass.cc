@@ -1,0 +1,107 @@
+#include "segment_pass.h"
+
+#include <cstddef>
+
+namespace shearlab {
+namespace {
+
+const char kVertex[] = R"(#version 330 core
+layout(location = 0) in vec2 aCorner;  // x along (1 = second end), y across (1 = half width)
+layout(location = 1) in vec4 aEnds;    // x0, y0, x1, y1
+layout(location = 2) in float aHalfWidth;
+layout(location = 3) in vec4 aColor;
+uniform vec2 uScale, uOffset;
+uniform float uPixel;
+out float vAlong;   // from the first end, length units
+out float vAcross;  // signed distance from the centre line, length units
+flat out float vLength;
+flat out float vHalfWidth;
+flat out vec4 vColor;
+void main() {
+  vec2 d = aEnds.zw - aEnds.xy;
+  float len = length(d);
+  vec2 t = len > 0.0 ? d / len : vec2(1.0, 0.0);
+  vAlong = aCorner.x * len;
+  vAcross = aCorner.y * (aHalfWidth + uPixel);
+  vec2 p = aEnds.xy + t * vAlong + vec2(-t.y, t.x) * vAcross;
+  gl_Position = vec4(p * uScale + uOffset, 0.0, 1.0);
+  vLength = len;
+  vHalfWidth = aHalfWidth;
+  vColor = aColor;
+}
+)";
+
+const char kFragment[] = R"(#version 330 core
+in float vAlong;
+in float vAcross;
+flat in float vLength;
+flat in float vHalfWidth;
+flat in vec4 vColor;
+uniform float uPixel;
+out vec4 fragColor;
+void main() {
+  float inside = clamp((vHalfWidth - abs(vAcross)) / uPixel + 0.5, 0.0, 1.0);
+  if (inside <= 0.0 || vAlong > vLength) discard;  // the triangle's spare corner
+  fragColor = vec4(vColor.rgb, vColor.a * inside);
+}
+)";
+
+}  // namespace
+
+SegmentPass::SegmentPass()
+    : program_("segment", kVertex, kFragment),
+      uScale_(program_.uniform("uScale")),
+      uOffset_(program_.uniform("uOffset")),
+      uPixel_(program_.uniform("uPixel")) {
+  glGenVertexArrays(1, &vao_);
+  glGenBuffers(1, &corners_);
+  glGenBuffers(1, &instances_);
+  glBindVertexArray(vao_);
+  // One triangle holding the segment's rectangle (as DiskPass, triangles are what llvmpipe pays
+  // for): (0, -1), (2, -1), (0, 3) contains [0, 1] x [-1, 1].
+  const float corners[] = {0, -1, 2, -1, 0, 3};
+  glBindBuffer(GL_ARRAY_BUFFER, corners_);
+  glBufferData(GL_ARRAY_BUFFER, sizeof corners, corners, GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
+  glBindBuffer(GL_ARRAY_BUFFER, instances_);
+  const GLsizei stride = sizeof(SegmentInstance);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<void*>(offsetof(SegmentInstance, x0)));
+  glVertexAttribDivisor(1, 1);
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, stride,
+                        reinterpret_cast<void*>(offsetof(SegmentInstance, halfWidth)));
+  glVertexAttribDivisor(2, 1);
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride,
+                        reinterpret_cast<void*>(offsetof(SegmentInstance, rgba)));
+  glVertexAttribDivisor(3, 1);
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
+SegmentPass::~SegmentPass() {
+  glDeleteBuffers(1, &instances_);
+  glDeleteBuffers(1, &corners_);
+  glDeleteVertexArrays(1, &vao_);
+}
+
+void SegmentPass::draw(const std::vector<SegmentInstance>& segments, const WorldToClip& view) {
+  if (segments.empty()) return;
+  glUseProgram(program_.id());
+  glUniform2f(uScale_, view.scaleX, view.scaleY);
+  glUniform2f(uOffset_, view.offsetX, view.offsetY);
+  glUniform1f(uPixel_, view.unitsPerPixel);
+  glBindVertexArray(vao_);
+  glBindBuffer(GL_ARRAY_BUFFER, instances_);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(segments.size() * sizeof(SegmentInstance)),
+               segments.data(), GL_STREAM_DRAW);
+  glDrawArraysInstanced(GL_TRIANGLES, 0, 3, GLsizei(segments.size()));
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  glUseProgram(0);
+}
+
+}  // namespace shearlab

@@ -1,0 +1,28 @@
+// The fixed scene of the golden images: ~150 polydisperse disks between two rough walls,
+// sheared, with sliding and rolling contacts and a disk across the periodic seam. Built from a
+// fixed integer RNG, so it is the same on every platform.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "engine/snapshot.h"
+#include "render/image.h"
+
+namespace shearlab::testing {
+
+constexpr int kGoldenWidth = 384, kGoldenHeight = 384;
+
+// sheared = false: the preparation (gamma_dot = 0, no sample yet).
+Snapshot goldenSnapshot(bool sheared = true);
+
+struct GoldenCase {
+  std::string file;  // under tests/render/data/
+  std::string mode;
+  bool arrows = false;
+  bool sheared = true;
+};
+std::vector<GoldenCase> goldenCases();
+
+RgbaImage renderGolden(const GoldenCase& c);
+
+}  // namespace shearlab::testing

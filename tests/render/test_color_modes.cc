@@ -1,0 +1,151 @@
+// Colour modes without GL: what colour each disk and contact gets, and what the legend says.
+#include <gtest/gtest.h>
+
+#include "render/builtin_modes.h"
+#include "render/color_mode_registry.h"
+#include "render/headless.h"
+#include "render/mode_support.h"
+
+namespace shearlab {
+namespace {
+
+Snapshot chain(double gammaDot) {
+  Snapshot s;
+  s.Lx = 20, s.gammaDot = gammaDot, s.yBottom = 0, s.yTop = 5;
+  for (int i = 0; i < 6; ++i) {
+    s.x.push_back(1 + i), s.y.push_back(2), s.R.push_back(0.5), s.kind.push_back(0);
+    s.vx.push_back(gammaDot * 2), s.vy.push_back(0), s.w.push_back(-gammaDot / 2);
+    s.theta.push_back(0);
+  }
+  return s;
+}
+
+bool mentions(const Legend& l, const std::string& text) {
+  std::string all = l.title;
+  if (l.bar) all += " " + l.bar->title;
+  for (const auto& n : l.notes) all += " " + n;
+  for (const auto& e : l.entries) all += " " + e.label;
+  return all.find(text) != std::string::npos;
+}
+
+TEST(ColorModes, RegistryKnowsTheBuiltInsAndAcceptsNewModes) {
+  const auto names = colorModeNames();
+  for (const char* n : {"contacts", "nonaffine", "rotation", "clusters", "plain"})
+    EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
+  EXPECT_EQ(makeColorMode("no-such-mode"), nullptr);
+  registerColorMode("test-mode", "for the test", makePlainMode);
+  ASSERT_NE(makeColorMode("test-mode"), nullptr);
+  EXPECT_NE(checkFrameSettings({64, 64, "no-such-mode"}).find("contacts"), std::string::npos);
+  EXPECT_EQ(checkFrameSettings({64, 64, "rotation"}), "");
+}
+
+TEST(ColorModes, NonaffineIsZeroForAffineMotionAndScalesWithGammaDot) {
+  Snapshot s = chain(0.01);
+  s.vx[3] += 0.03;  // |V - V^a| = 3 gamma_dot D
+  ColorModeOptions o;
+  o.range = 3;
+  const FrameColors c = makeNonaffineMode()->colorize(s, o);
+  EXPECT_EQ(c.disk[0], sampleColormap(Colormap::Viridis, 0));
+  EXPECT_EQ(c.disk[3], sampleColormap(Colormap::Viridis, 1));
+  ASSERT_TRUE(c.legend.bar);
+  EXPECT_DOUBLE_EQ(c.legend.bar->hi, 3);
+  EXPECT_TRUE(mentions(c.legend, "gamma_dot D"));
+  EXPECT_TRUE(c.arrows.empty());
+  o.arrows = true;
+  EXPECT_EQ(makeNonaffineMode()->colorize(s, o).arrows.size(), s.size());
+}
+
+TEST(ColorModes, AutomaticRangeIsANiceNumberAboveMostValues) {
+  Snapshot s = chain(0.01);
+  for (size_t i = 0; i < s.size(); ++i) s.vx[i] += 0.01 * 0.3 * double(i);  // 0 .. 1.5
+  const FrameColors c = makeNonaffineMode()->colorize(s, {});
+  EXPECT_DOUBLE_EQ(c.legend.bar->hi, 2.0);
+  EXPECT_DOUBLE_EQ(niceCeil(0.31), 0.5);
+  EXPECT_DOUBLE_EQ(niceCeil(2.2), 2.5);
+  EXPECT_DOUBLE_EQ(niceCeil(0), 1);
+}
+
+TEST(ColorModes, PreparationIsNormalisedByOneAndSaysSo) {
+  Snapshot s = chain(0.0);
+  s.vx[2] = 0.5;
+  ColorModeOptions o;
+  o.range = 0.5;
+  const FrameColors c = makeNonaffineMode()->colorize(s, o);
+  EXPECT_EQ(c.disk[2], sampleColormap(Colormap::Viridis, 1));  // 0.5 / 1, not / 0
+  EXPECT_TRUE(mentions(c.legend, "normalised by 1"));
+  EXPECT_TRUE(mentions(makeRotationMode()->colorize(s, {}).legend, "normalised by 1"));
+}
+
+TEST(ColorModes, RotationIsCentredOnTheAffineSpin) {
+  Snapshot s = chain(0.01);
+  s.w[1] = -0.005 + 0.01;  // +1 gamma_dot: counter-clockwise relative to the flow
+  s.w[2] = -0.005 - 0.01;
+  ColorModeOptions o;
+  o.range = 1;
+  const FrameColors c = makeRotationMode()->colorize(s, o);
+  EXPECT_EQ(c.disk[0], sampleColormap(Colormap::CoolWarm, 0.5));
+  EXPECT_EQ(c.disk[1], sampleColormap(Colormap::CoolWarm, 1.0));
+  EXPECT_EQ(c.disk[2], sampleColormap(Colormap::CoolWarm, 0.0));
+  EXPECT_GT(c.disk[1].r, c.disk[1].b);  // red side
+  EXPECT_DOUBLE_EQ(c.legend.bar->lo, -1);
+}
+
+TEST(ColorModes, ContactsAreColouredByStateWithWidthProportionalToForce) {
+  Snapshot s = chain(0.01);
+  s.contacts = {{0, 1, 1.0, 0.5, 1, 0, true}, {1, 2, 3.0, 0.1, 1, 0, false}};
+  const FrameColors c = makeContactsMode()->colorize(s, {});
+  EXPECT_EQ(c.contact[0].color, palette::kSliding);
+  EXPECT_EQ(c.contact[1].color, palette::kRolling);
+  EXPECT_NEAR(c.contact[1].width / c.contact[0].width, 3.0, 1e-12);
+  EXPECT_FALSE(palette::kSliding == palette::kRolling);
+  EXPECT_TRUE(mentions(c.legend, "sliding"));
+  EXPECT_TRUE(mentions(c.legend, "rolling"));
+}
+
+TEST(ColorModes, RollingClustersAreComponentsOfRollingContactsAmongFreeDisks) {
+  Snapshot s = chain(0.01);
+  s.kind[5] = 1;  // a wall grain: never in a cluster
+  s.contacts = {{0, 1, 1, 0, 1, 0, false},
+                {1, 2, 1, 0, 1, 0, false},
+                {2, 3, 1, 0, 1, 0, true},
+                {3, 4, 1, 0, 1, 0, false},
+                {4, 5, 1, 0, 1, 0, false}};
+  const ClusterLabels c = rollingContactClusters(s);
+  ASSERT_EQ(c.sizes, (std::vector<int>{3, 2}));
+  EXPECT_EQ(c.label, (std::vector<int>{0, 0, 0, 1, 1, -1}));
+
+  const FrameColors colors = makeRollingClustersMode()->colorize(s, {});
+  EXPECT_EQ(colors.disk[0], colors.disk[2]);
+  EXPECT_FALSE(colors.disk[2] == colors.disk[3]) << "touching clusters share a colour";
+  EXPECT_EQ(colors.disk[5], palette::kWall);
+  EXPECT_TRUE(mentions(colors.legend, "rolling-contact clusters"));
+  EXPECT_TRUE(mentions(colors.legend, "pebble-game"));
+}
+
+TEST(ColorModes, EveryLegendFitsItsBand) {
+  // The legend band holds a title, two rows of entries or a colour bar, and two notes.
+  Snapshot s = chain(0.01);
+  s.contacts = {{0, 1, 1, 0, 1, 0, false}, {2, 3, 1, 0, 1, 0, true}};
+  for (const auto& name : colorModeNames()) {
+    for (bool arrows : {false, true}) {
+      ColorModeOptions o;
+      o.arrows = arrows;
+      const Legend l = makeColorMode(name)->colorize(s, o).legend;
+      EXPECT_LE(l.notes.size(), 2u) << name;
+      EXPECT_FALSE(l.title.empty()) << name;
+      for (const auto& n : l.notes) EXPECT_LE(n.size(), 54u) << name << ": " << n;
+    }
+  }
+}
+
+TEST(FrameSettings, SizesAreParsedStrictly) {
+  int w = 0, h = 0;
+  EXPECT_TRUE(parseFrameSize("1024x768", w, h));
+  EXPECT_EQ(w, 1024);
+  EXPECT_EQ(h, 768);
+  for (const char* bad : {"1024", "1024x", "x768", "10x10", "1024x768px", "99999x100", "-5x10"})
+    EXPECT_FALSE(parseFrameSize(bad, w, h)) << bad;
+}
+
+}  // namespace
+}  // namespace shearlab

@@ -1,0 +1,46 @@
+#include <gtest/gtest.h>
+
+#include "render/periodic_images.h"
+
+namespace shearlab {
+namespace {
+
+TEST(PeriodicImages, DiskNearAnEdgeGetsOneImage) {
+  std::vector<DiskInstance> out;
+  addDisk(out, {0.2f, 1, 0.5f, 0, 0}, 10);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_NEAR(out[1].x, 10.2f, 1e-5);
+  out.clear();
+  addDisk(out, {9.8f, 1, 0.5f, 0, 0}, 10);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_NEAR(out[1].x, -0.2f, 1e-5);
+  out.clear();
+  addDisk(out, {5, 1, 0.5f, 0, 0}, 10);
+  EXPECT_EQ(out.size(), 1u);
+}
+
+TEST(PeriodicImages, ContactUsesTheMinimumImageAndIsDrawnFromBothSides) {
+  std::vector<SegmentInstance> out;
+  addContactSegment(out, {0.3f, 1, 9.6f, 1, 0.05f, 0}, 10);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_NEAR(out[0].x1, -0.4f, 1e-5);  // not across the box
+  EXPECT_NEAR(out[1].x0, 10.3f, 1e-5);
+  EXPECT_NEAR(out[1].x1, 9.6f, 1e-5);
+  out.clear();
+  addContactSegment(out, {4, 1, 5, 1, 0.05f, 0}, 10);
+  EXPECT_EQ(out.size(), 1u);
+}
+
+TEST(PeriodicImages, ArrowHasShaftAndHead) {
+  std::vector<SegmentInstance> out;
+  addArrow(out, 5, 5, 1, 0, 0.02f, 0, 10);
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_FLOAT_EQ(out[0].x1, 6);
+  for (int k = 1; k < 3; ++k) EXPECT_LT(out[k].x1, 6);  // head strokes point back
+  out.clear();
+  addArrow(out, 5, 5, 0, 0, 0.02f, 0, 10);
+  EXPECT_TRUE(out.empty());
+}
+
+}  // namespace
+}  // namespace shearlab
