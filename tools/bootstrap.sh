@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # One command from a fresh Debian 12 machine: install what is missing, build (Release), then
-#   demo  run presets/demo.json headless into runs/demo/ (logs, summary, final state)
+#   demo  run presets/demo.json headless into runs/demo/ (logs, summary, final state, frames)
 #   test  run the test suite (the command CI runs)
 #   build only build
 set -euo pipefail
@@ -30,7 +30,7 @@ cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$jobs"
 
 case "$what" in
-  demo) ./build/shearlab run presets/demo.json --out runs/demo --force ;;
+  demo) ./build/shearlab run presets/demo.json --out runs/demo --force --frames --frames-every 0.25 ;;
   test) ctest --test-dir build --output-on-failure -j"$jobs" ;;
   build) ;;
 esac
