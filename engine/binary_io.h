@@ -27,6 +27,7 @@ class BinaryWriter {
   void put(const std::vector<T>& v) {
     static_assert(std::is_trivially_copyable_v<T>);
     put<uint64_t>(v.size());
+    if (v.empty()) return;  // data() may be null
     const auto* b = reinterpret_cast<const char*>(v.data());
     bytes_.insert(bytes_.end(), b, b + v.size() * sizeof(T));
   }
@@ -56,7 +57,7 @@ class BinaryReader {
     get(n);
     if (n > static_cast<uint64_t>(end_ - p_) / sizeof(T)) fail();
     v.resize(n);
-    std::memcpy(v.data(), p_, n * sizeof(T));
+    if (n > 0) std::memcpy(v.data(), p_, n * sizeof(T));  // data() may be null when empty
     p_ += n * sizeof(T);
   }
   void get(std::string& s) {

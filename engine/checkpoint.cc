@@ -52,6 +52,14 @@ void writeFileAtomically(const std::string& path, const std::string& bytes) {
     ::unlink(tmp.c_str());
     throw std::runtime_error(systemError("cannot rename into", path));
   }
+  // Make the rename itself durable (best effort: the file is already whole either way).
+  const auto slash = path.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "." : path.substr(0, slash + 1);
+  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
+  if (dfd >= 0) {
+    ::fsync(dfd);
+    ::close(dfd);
+  }
 }
 
 void writeCheckpoint(const std::string& path, const CheckpointHeader& h, const Simulation& sim) {

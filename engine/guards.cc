@@ -2,8 +2,11 @@
 
 #include <cmath>
 #include <sstream>
+#include <vector>
 
+#include "drag.h"
 #include "prepare.h"
+#include "rng.h"
 #include "simulation.h"
 
 namespace shearlab {
@@ -19,6 +22,122 @@ std::string where(const Simulation& sim) {
   return m.str();
 }
 
+bool shearing(const Simulation& sim) {
+  return sim.phase() == Phase::Shear || sim.phase() == Phase::Done;
+}
+
+// The first samples of the shear (a chattering network is sparse at some instants, so one
+// look can miss it), then every sample whose interval contains a multiple of
+// kStabilityCheckSteps: under 1% of the run's work.
+bool stabilityCheckDue(const Simulation& sim) {
+  const int64_t step = sim.state().step, interval = sim.scene().stepsPerSample();
+  return sim.samples().size() <= kStabilityFirstSamples ||
+         step / kStabilityCheckSteps != (step - interval) / kStabilityCheckSteps;
+}
+
+std::optional<std::string> nonFiniteParticle(const Simulation& sim) {
+  const Particles& p = sim.state().p;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const char* what = nullptr;
+    if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]))
+      what = "position";
+    else if (!std::isfinite(p.vx[i]) || !std::isfinite(p.vy[i]) || !std::isfinite(p.w[i]))
+      what = "velocity";
+    else if (!std::isfinite(p.fx[i]) || !std::isfinite(p.fy[i]) || !std::isfinite(p.tq[i]))
+      what = "force";
+    if (what) return "disk " + std::to_string(p.id[i]) + " has a non-finite " + what + where(sim);
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> nonFiniteContact(const Simulation& sim) {
+  const Particles& p = sim.state().p;
+  const NeighborList& nl = sim.neighbors();
+  const bool friction = nl.xi.size() == nl.pairs.size();
+  for (size_t i = 0; i + 1 < nl.start.size(); ++i)
+    for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
+      const PairState& pk = nl.pairs[k];
+      const char* what = nullptr;
+      if (!std::isfinite(pk.fn) || !std::isfinite(pk.nx) || !std::isfinite(pk.ny))
+        what = "normal force";
+      else if (friction && !std::isfinite(nl.xi[k]))
+        what = "tangential spring";
+      if (what)
+        return "the contact between disks " + std::to_string(p.id[i]) + " and " +
+               std::to_string(p.id[pk.partner]) + " has a non-finite " + what + where(sim);
+    }
+  return std::nullopt;
+}
+
+std::optional<std::string> nonFiniteWall(const Simulation& sim) {
+  const WallState& w = sim.state().walls;
+  for (double v : {w.yBottom, w.yTop, w.topVx, w.topVy, w.topShift, w.drag})
+    if (!std::isfinite(v)) {
+      std::ostringstream m;
+      m << "the walls have a non-finite state (y_b = " << w.yBottom << ", y_t = " << w.yTop
+        << ", top velocity (" << w.topVx << ", " << w.topVy << "))" << where(sim);
+      return m.str();
+    }
+  return std::nullopt;
+}
+
+std::optional<std::string> excessiveOverlap(const Simulation& sim) {
+  const Particles& p = sim.state().p;
+  const NeighborList& nl = sim.neighbors();
+  const double kn = sim.contactLaw().kn;
+  double worst = 0;
+  int32_t wi = -1, wj = -1;
+  for (size_t i = 0; i + 1 < nl.start.size(); ++i)
+    for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
+      if (nl.pairs[k].fn > worst * kn) {
+        worst = nl.pairs[k].fn / kn;
+        wi = p.id[i];
+        wj = p.id[nl.pairs[k].partner];
+      }
+  const double bound = sim.scene().max_overlap;
+  if (worst <= bound) return std::nullopt;
+  std::ostringstream m;
+  m.precision(6);
+  m << "overlap h/D = " << worst << " between disks " << wi << " and " << wj
+    << " exceeds max_overlap = " << bound << where(sim) << "; its normal force is " << worst * kn
+    << " p D. ";
+  // Tell apart a time step that does not resolve the contacts from forces that are real.
+  const StabilityEstimate st = explicitStability(sim);
+  if (st.dtLambda > 2)
+    m << "The explicit step is unstable (dt lambda_max = " << st.dtLambda
+      << " > 2): lower dt_factor";
+  else
+    m << "The step is stable (dt lambda_max = " << st.dtLambda
+      << "), so the forces are the flow's: stiffen the contacts (lower Delta), lower J, or "
+         "start closer to the steady packing (e.g. a lower initial_phi); raise max_overlap only "
+         "if the scene is meant to be this soft";
+  return m.str();
+}
+
+std::optional<std::string> runawayOrEscape(const Simulation& sim) {
+  const State& s = sim.state();
+  const WallState& w = s.walls;
+  const Scene& sc = sim.scene();
+  std::ostringstream m;
+  m.precision(6);
+  const double expected = static_cast<double>(sc.N) * expectedDiskArea(sc) / (0.8 * s.Lx);
+  if (w.gap() > 4 * expected + 10 || w.gap() < 0.25 * expected) {
+    m << "wall runaway: the gap H = " << w.gap() << " left [" << 0.25 * expected << ", "
+      << 4 * expected + 10 << "]" << where(sim);
+    return m.str();
+  }
+  const Particles& p = s.p;
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (!p.isFree(i)) continue;
+    if (p.y[i] > w.yTop + 2 || p.y[i] < w.yBottom - 2) {
+      m << "disk " << p.id[i] << " escaped through a wall (y = " << p.y[i] << ", walls at "
+        << w.yBottom << " and " << w.yTop << ")" << where(sim);
+      return m.str();
+    }
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<std::string> checkStep(const Simulation& sim) {
@@ -32,60 +151,110 @@ std::optional<std::string> checkStep(const Simulation& sim) {
 }
 
 std::optional<std::string> checkState(const Simulation& sim) {
+  if (auto bad = nonFiniteParticle(sim)) return bad;
+  if (auto bad = nonFiniteContact(sim)) return bad;
+  if (auto bad = nonFiniteWall(sim)) return bad;
+  // Preparation may start from large overlaps and an arbitrary gap: only finiteness counts.
+  if (!shearing(sim)) return std::nullopt;
+  if (auto bad = excessiveOverlap(sim)) return bad;
+  if (auto bad = runawayOrEscape(sim)) return bad;
+  if (stabilityCheckDue(sim)) return checkStability(sim);
+  return std::nullopt;
+}
+
+StabilityEstimate explicitStability(const Simulation& sim, int iterations) {
+  // Linearised step: delta r' = -D^-1 K delta r with D the drags (c_d per translation,
+  // (4/3) c_d R^2 per rotation, eta_w for the top wall's height) and K the contact stiffness
+  // (k_n along n; k_t along t for rolling contacts, none for sliding ones). Power iteration
+  // on the symmetric D^-1/2 K D^-1/2; the Rayleigh quotient approaches lambda_max from below.
   const State& s = sim.state();
   const Particles& p = s.p;
-  std::ostringstream m;
-  m.precision(6);
-  for (size_t i = 0; i < p.size(); ++i) {
-    const char* what = nullptr;
-    if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]))
-      what = "position";
-    else if (!std::isfinite(p.vx[i]) || !std::isfinite(p.vy[i]) || !std::isfinite(p.w[i]))
-      what = "velocity";
-    else if (!std::isfinite(p.fx[i]) || !std::isfinite(p.fy[i]) || !std::isfinite(p.tq[i]))
-      what = "force";
-    if (what) {
-      m << "disk " << p.id[i] << " has a non-finite " << what << where(sim);
-      return m.str();
-    }
-  }
   const NeighborList& nl = sim.neighbors();
-  const double kn = sim.contactLaw().kn;
-  double worst = 0;
-  int32_t wi = -1, wj = -1;
-  for (size_t i = 0; i + 1 < nl.start.size(); ++i)
-    for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k)
-      if (nl.pairs[k].fn > worst * kn) {
-        worst = nl.pairs[k].fn / kn;
-        wi = p.id[i];
-        wj = p.id[nl.pairs[k].partner];
-      }
-  const double bound = sim.scene().max_overlap;
-  const bool preparing = sim.phase() == Phase::Sediment || sim.phase() == Phase::Relax;
-  if (!preparing && worst > bound) {
-    m << "overlap h/D = " << worst << " between disks " << wi << " and " << wj
-      << " exceeds max_overlap = " << bound << where(sim)
-      << "; lower dt_factor or raise max_overlap if the scene is meant to be this soft";
-    return m.str();
-  }
-  if (preparing) return std::nullopt;
-  const WallState& w = s.walls;
-  const Scene& sc = sim.scene();
-  const double expected = static_cast<double>(sc.N) * expectedDiskArea(sc) / (0.8 * s.Lx);
-  if (w.gap() > 4 * expected + 10 || w.gap() < 0.25 * expected) {
-    m << "wall runaway: the gap H = " << w.gap() << " left [" << 0.25 * expected << ", "
-      << 4 * expected + 10 << "]" << where(sim);
-    return m.str();
-  }
-  for (size_t i = 0; i < p.size(); ++i) {
-    if (!p.isFree(i)) continue;
-    if (p.y[i] > w.yTop + 2 || p.y[i] < w.yBottom - 2) {
-      m << "disk " << p.id[i] << " escaped through a wall (y = " << p.y[i] << ", walls at "
-        << w.yBottom << " and " << w.yTop << ")" << where(sim);
-      return m.str();
+  const ContactLaw& law = sim.contactLaw();
+  const bool friction = law.friction() && nl.xi.size() == nl.pairs.size();
+  const size_t n = p.size(), wall = 3 * n;
+  const auto topWall = static_cast<uint8_t>(Kind::TopWall);
+  std::vector<double> wt(n, 0.0), wr(n, 0.0);  // 1/sqrt(drag) per degree of freedom; 0: fixed
+  for (size_t i = 0; i < n; ++i)
+    if (p.isFree(i)) {
+      wt[i] = 1 / std::sqrt(translationalDrag());
+      if (friction) wr[i] = 1 / std::sqrt(rotationalDrag(p.R[i]));
     }
+  const bool wallMoves = shearing(sim) || sim.phase() == Phase::Relax;
+  const double ww = wallMoves && s.walls.drag > 0 ? 1 / std::sqrt(s.walls.drag) : 0.0;
+
+  std::vector<double> v(3 * n + 1, 0.0), g(3 * n + 1, 0.0);
+  Rng rng(0x5eed5eedULL);  // fixed start: the estimate is reproducible
+  for (size_t i = 0; i < n; ++i) {
+    if (wt[i] > 0) v[3 * i] = rng.uniform(-1, 1), v[3 * i + 1] = rng.uniform(-1, 1);
+    if (wr[i] > 0) v[3 * i + 2] = rng.uniform(-1, 1);
   }
-  return std::nullopt;
+  if (ww > 0) v[wall] = rng.uniform(-1, 1);
+
+  StabilityEstimate out;
+  for (int it = 0; it < iterations; ++it) {
+    double norm = 0;
+    for (double x : v) norm += x * x;
+    if (!(norm > 0) || !std::isfinite(norm)) return out;  // nothing can move
+    norm = std::sqrt(norm);
+    for (double& x : v) x /= norm;
+    std::fill(g.begin(), g.end(), 0.0);
+    auto dy = [&](size_t a) { return p.kind[a] == topWall ? ww * v[wall] : wt[a] * v[3 * a + 1]; };
+    auto addFy = [&](size_t a, double f) {
+      if (p.kind[a] == topWall)
+        g[wall] += f * ww;
+      else
+        g[3 * a + 1] += f * wt[a];
+    };
+    for (size_t i = 0; i + 1 < nl.start.size(); ++i)
+      for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
+        const PairState& pk = nl.pairs[k];
+        if (!(pk.fn > 0)) continue;
+        const size_t j = static_cast<size_t>(pk.partner);
+        const double ddx = wt[j] * v[3 * j] - wt[i] * v[3 * i], ddy = dy(j) - dy(i);
+        const double dn = ddx * pk.nx + ddy * pk.ny;
+        double fx = law.kn * dn * pk.nx, fy = law.kn * dn * pk.ny;
+        if (friction && !pk.sliding) {
+          const double ds = -ddx * pk.ny + ddy * pk.nx -
+                            (p.R[j] * wr[j] * v[3 * j + 2] + p.R[i] * wr[i] * v[3 * i + 2]);
+          const double ft = law.kt * ds;
+          fx -= ft * pk.ny;
+          fy += ft * pk.nx;
+          g[3 * j + 2] -= p.R[j] * ft * wr[j];
+          g[3 * i + 2] -= p.R[i] * ft * wr[i];
+        }
+        g[3 * j] += fx * wt[j];
+        g[3 * i] -= fx * wt[i];
+        addFy(j, fy);
+        addFy(i, -fy);
+      }
+    double rayleigh = 0;
+    for (size_t k = 0; k < v.size(); ++k) rayleigh += v[k] * g[k];
+    out.dtLambda = rayleigh * sim.dt();
+    out.wallShare = v[wall] * v[wall];
+    v.swap(g);
+  }
+  return out;
+}
+
+std::optional<std::string> checkStability(const Simulation& sim) {
+  if (!shearing(sim)) return std::nullopt;
+  const StabilityEstimate st = explicitStability(sim);
+  if (!(st.dtLambda > 2)) return std::nullopt;
+  const Scene& sc = sim.scene();
+  std::ostringstream m;
+  m.precision(3);
+  m << "the explicit time step is unstable: dt lambda_max = " << st.dtLambda
+    << " exceeds 2 (lambda_max: the stiffest mode of the contact network";
+  if (st.wallShare > 0.5) {
+    m << ", here mostly the top wall's height)" << where(sim) << "; raise wall_drag above "
+      << sc.wall_drag * st.dtLambda / 1.6 << " or lower dt_factor below "
+      << sc.dt_factor * 1.6 / st.dtLambda;
+  } else {
+    m << ")" << where(sim) << "; the contacts chatter and every observable is wrong: lower "
+      << "dt_factor below " << sc.dt_factor * 1.6 / st.dtLambda << " (now " << sc.dt_factor << ")";
+  }
+  return m.str();
 }
 
 }  // namespace shearlab

@@ -6,8 +6,13 @@ add_executable(shearlab_tests
   test_contacts.cc
   test_determinism.cc
   test_energy.cc
+  test_faults.cc
+  test_fuzz.cc
+  test_guards.cc
+  test_hard_cases.cc
   test_neighbors.cc
   test_presets.cc
+  test_regression.cc
   test_stability.cc
   test_steady_state.cc
   test_walls.cc
@@ -17,3 +22,10 @@ target_compile_definitions(shearlab_tests PRIVATE
   SHEARLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SHEARLAB_BINARY="$<TARGET_FILE:shearlab>")
 gtest_discover_tests(shearlab_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+# Regression references (tests/data/regression_reference.json): rewritten only on purpose, with
+#   shearlab_regression_reference --write tests/data/regression_reference.json
+add_executable(shearlab_regression_reference regression_reference.cc)
+target_link_libraries(shearlab_regression_reference PRIVATE shearlab_io)
+target_compile_definitions(shearlab_regression_reference PRIVATE
+  SHEARLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -14,14 +14,40 @@ namespace {
 
 using nlohmann::json;
 
+// Never throws: a string that is not valid UTF-8 (possible from --set) is shown with U+FFFD.
+std::string shown(const json& v) {
+  return v.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
+bool validUtf8(const json& v) {
+  try {
+    (void)v.dump();
+    return true;
+  } catch (const json::type_error&) {
+    return false;
+  }
+}
+
 std::string typeName(const json& v) {
-  if (v.is_number_integer() || v.is_number_unsigned()) return "integer " + v.dump();
-  if (v.is_number()) return "number " + v.dump();
-  if (v.is_string()) return "string " + v.dump();
-  if (v.is_boolean()) return "boolean " + v.dump();
+  if (v.is_number_integer() || v.is_number_unsigned()) return "integer " + shown(v);
+  if (v.is_number()) return "number " + shown(v);
+  if (v.is_string()) return "string " + shown(v);
+  if (v.is_boolean()) return "boolean " + shown(v);
   if (v.is_null()) return "null";
   if (v.is_array()) return "an array";
   return "an object";
+}
+
+// JSON integers beyond 2^53 would round on their way to a double (2^53 + 1 -> 2^53), which
+// would slip past the range check of an integer field whose maximum is 2^53.
+bool beyondExactDoubles(const json& v) {
+  constexpr uint64_t kExact = 1ULL << 53;
+  if (v.is_number_unsigned()) return v.get<uint64_t>() > kExact;
+  if (v.is_number_integer()) {
+    const int64_t i = v.get<int64_t>();
+    return i > static_cast<int64_t>(kExact) || i < -static_cast<int64_t>(kExact);
+  }
+  return false;
 }
 
 // Empty string if `v` is acceptable for `f`, else the reason.
@@ -34,17 +60,20 @@ std::string checkValue(const FieldSpec& f, const json& v) {
       const double x = v.get<double>();
       if (!std::isfinite(x)) return expected + "a non-finite number";
       if (f.type == FieldType::Integer && x != std::floor(x)) return expected + typeName(v);
+      if (f.type == FieldType::Integer && beyondExactDoubles(v)) return expected + shown(v);
       const bool belowMin = f.minExclusive ? x <= f.min : x < f.min;
-      if (belowMin || x > f.max) return expected + v.dump();
+      if (belowMin || x > f.max) return expected + shown(v);
       return "";
     }
     case FieldType::Choice:
       if (!v.is_string()) return expected + typeName(v);
       for (const auto& c : f.choices)
         if (c == v.get<std::string>()) return "";
-      return expected + v.dump();
+      return expected + shown(v);
     case FieldType::Text:
       if (!v.is_string()) return expected + typeName(v);
+      // Logs and checkpoints store it as JSON, which cannot hold broken UTF-8.
+      if (!validUtf8(v)) return "must be valid UTF-8 text, got " + shown(v);
       return "";
   }
   return "";
@@ -68,8 +97,33 @@ void setValue(const FieldSpec& f, Scene& s, const json& v) {
   throw PresetError(m.str());
 }
 
+// Counts derived from several fields must stay representable: the step counter is an
+// int64 (exact as a double up to 2^53) and every sample is a log line held in memory.
+void checkDerivedCounts(const Scene& s, std::vector<std::string>& problems) {
+  constexpr double kMaxSteps = 9007199254740992.0;  // 2^53
+  constexpr double kMaxSamples = 1e7;
+  std::ostringstream m;
+  m.precision(3);
+  const double steps = s.strain / (s.gammaDot() * s.dt());
+  if (!(steps <= kMaxSteps)) {
+    m << "fields 'strain', 'J', 'Delta' and 'dt_factor' give " << steps
+      << " shear steps (strain / (J dt), dt = dt_factor eta0 c_d Delta); at most 2^53 = 9e15 "
+         "can be counted: raise J or dt_factor, or lower strain";
+    problems.push_back(m.str());
+    m.str("");
+  }
+  const double samples = s.strain / s.sample_every;
+  if (!(samples <= kMaxSamples)) {
+    m << "fields 'strain' and 'sample_every' ask for " << samples
+      << " samples; at most 1e7 are logged (each is a log line and stays in memory): raise "
+         "'sample_every'";
+    problems.push_back(m.str());
+  }
+}
+
 std::vector<std::string> wholeSceneProblems(const Scene& s) {
   std::vector<std::string> problems = checkSceneConsistency(s);
+  checkDerivedCounts(s, problems);
   try {
     checkBuildable(s);
   } catch (const SceneError& e) {
@@ -125,6 +179,7 @@ Scene loadPreset(const std::string& path) {
   }
   std::string stem = path.substr(path.find_last_of('/') + 1);
   if (stem.size() > 5 && stem.substr(stem.size() - 5) == ".json") stem.resize(stem.size() - 5);
+  stem = json::parse(shown(json(stem))).get<std::string>();  // the name goes into JSON files
   Scene base;
   base.name = stem;
   return sceneFromJson(j, path, base);
