@@ -447,6 +447,11 @@ void Simulation::load(BinaryReader& in) {
   ok = ok && nl.rowStart.front() == 0 && static_cast<size_t>(nl.rowStart.back()) == n;
   for (size_t i = 0; ok && i < n; ++i)
     ok = state_.p.kind[i] <= 2 && state_.p.id[i] >= 0 && static_cast<size_t>(state_.p.id[i]) < n;
+  // Geometry the neighbour search can rely on (only a crafted file could break it).
+  for (size_t i = 0; ok && i < n; ++i)
+    ok = std::isfinite(state_.p.x[i]) && std::isfinite(state_.p.y[i]) && state_.p.R[i] > 0 &&
+         std::isfinite(state_.p.R[i]);
+  ok = ok && std::isfinite(state_.Lx) && state_.Lx > 0;
   if (!ok) throw CheckpointError("checkpoint state is inconsistent");
   if (hasWalls) {
     walls_ = std::make_unique<RoughWalls>(kPressure);

@@ -134,11 +134,27 @@ TEST(Cli, RefusesToOverwriteARunWithoutForce) {
   EXPECT_EQ(run({"run", preset, "--out", out, "--force", "--set", "strain=0.1"}).code, 0);
 }
 
-TEST(Cli, RefusesScenesThatDoNotFitInMemory) {
-  const std::string preset = writePreset("huge.json", R"({"N": 40000000})");
-  const Result r = run({"run", preset, "--out", scratch("huge_out")});
+TEST(Cli, ResumeOfAMissingFolderWritesNothing) {
+  const std::string missing = scratch("no_such_run");
+  fs::remove_all(missing);
+  const Result r = run({"run", "--resume", missing});
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("would need about"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("not a folder holding a run"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(missing));
+}
+
+TEST(Cli, RefusesScenesThatDoNotFitInMemory) {
+  // Under an address-space limit of 1 GB, 5 million disks (about 4 GB) must be refused before
+  // anything is allocated, whatever the machine has.
+  const std::string preset = writePreset("huge.json", R"({"N": 5000000})");
+  const std::string err = scratch("huge_err.txt");
+  const std::string cmd = "bash -c \"ulimit -v 1000000 && '" + kBinary + "' run '" + preset +
+                          "' --out '" + scratch("huge_out") + "'\" > /dev/null 2> '" + err + "'";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  EXPECT_NE(slurp(err).find("would need about"), std::string::npos) << slurp(err);
+  EXPECT_FALSE(fs::exists(scratch("huge_out")));
 }
 
 // Starts a run in the background and returns its pid.

@@ -208,11 +208,9 @@ TEST(Faults, FullDiskStopsTheRunAndKeepsTheLastCheckpoint) {
   }
 }
 
-// Needs two fixes outside the test files (docs/reliability.md, "Known gaps"): a failed log
-// write must truncate back to the last whole line (engine/io/observable_log.cc), and --resume
-// must read only the log's header line (ui/run_command.cc). Today the torn line makes resume
-// refuse the folder. Enable once both are in.
-TEST(Faults, DISABLED_FullDiskLeavesNoTornLineAndResumesToTheSameResult) {
+// A failed log write is cut back to the last whole line, and --resume reads only the log's
+// header, so a run stopped by a full disk resumes to the uninterrupted result.
+TEST(Faults, FullDiskLeavesNoTornLineAndResumesToTheSameResult) {
   FullDiskRun f;
   f.dir = cli::scratchDir("full_resume");
   Tmpfs disk(f.dir + "/disk", "size=4m");

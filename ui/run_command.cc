@@ -1,5 +1,6 @@
 #include "run_command.h"
 
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -125,15 +126,32 @@ RunOptions parseOptions(const std::vector<std::string>& args) {
   return o;
 }
 
+// What this process may allocate: the least of the memory available on the machine, the
+// cgroup's limit (containers, batch systems) and the address-space limit (ulimit -v).
 double availableMemoryBytes() {
-  std::ifstream f("/proc/meminfo");
-  std::string key;
-  double kb = 0;
-  while (f >> key >> kb) {
-    if (key == "MemAvailable:") return kb * 1024;
-    f.ignore(256, '\n');
+  double available = 0;
+  {
+    std::ifstream f("/proc/meminfo");
+    std::string key;
+    double kb = 0;
+    while (f >> key >> kb) {
+      if (key == "MemAvailable:") available = kb * 1024;
+      f.ignore(256, '\n');
+    }
   }
-  return 0;
+  auto lower = [&](double limit) {
+    if (limit > 0 && (available <= 0 || limit < available)) available = limit;
+  };
+  for (const char* file :
+       {"/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory/memory.limit_in_bytes"}) {
+    std::ifstream f(file);
+    double limit = 0;
+    if (f >> limit) lower(limit);  // "max" (no limit) does not parse
+  }
+  rlimit rl{};
+  if (getrlimit(RLIMIT_AS, &rl) == 0 && rl.rlim_cur != RLIM_INFINITY)
+    lower(static_cast<double>(rl.rlim_cur));
+  return available;
 }
 
 void checkMemory(const Scene& s) {
@@ -291,6 +309,8 @@ void Run::startNew() {
 }
 
 void Run::resume() {
+  if (!fs::is_directory(opt_.out))
+    throw BadInput("cannot resume: '" + opt_.out + "' is not a folder holding a run");
   prepareOutputFolder(opt_.out, true, opt_.force);
   CheckpointFile ck;
   try {
@@ -316,7 +336,7 @@ void Run::resume() {
     throw BadInput("cannot resume: the checkpoint's scene does not match its hash");
   std::string logHash;
   try {
-    logHash = readObservableLog(path("observables.jsonl")).header.value("scene_hash", "");
+    logHash = readObservableLogHeader(path("observables.jsonl")).value("scene_hash", "");
   } catch (const std::exception& e) {
     throw BadInput(std::string("cannot resume: ") + e.what());
   }

@@ -1,5 +1,6 @@
 #include "observable_log.h"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -71,9 +72,9 @@ json observableDescriptions() {
 }
 
 ObservableLog ObservableLog::create(const std::string& path, const json& header) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (!f) throw std::runtime_error("cannot create '" + path + "': " + std::strerror(errno));
-  ObservableLog log(path, f, 0);
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND, 0644);
+  if (fd < 0) throw std::runtime_error("cannot create '" + path + "': " + std::strerror(errno));
+  ObservableLog log(path, fd, 0);
   log.writeLine(header.dump());
   return log;
 }
@@ -81,29 +82,52 @@ ObservableLog ObservableLog::create(const std::string& path, const json& header)
 ObservableLog ObservableLog::resume(const std::string& path, int64_t bytes) {
   if (::truncate(path.c_str(), bytes) != 0)
     throw std::runtime_error("cannot truncate '" + path + "': " + std::strerror(errno));
-  std::FILE* f = std::fopen(path.c_str(), "a");
-  if (!f) throw std::runtime_error("cannot reopen '" + path + "': " + std::strerror(errno));
-  return ObservableLog(path, f, bytes);
+  const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND);
+  if (fd < 0) throw std::runtime_error("cannot reopen '" + path + "': " + std::strerror(errno));
+  return ObservableLog(path, fd, bytes);
 }
 
 ObservableLog::ObservableLog(ObservableLog&& o) noexcept
-    : path_(std::move(o.path_)), f_(o.f_), bytes_(o.bytes_) {
-  o.f_ = nullptr;
+    : path_(std::move(o.path_)), fd_(o.fd_), bytes_(o.bytes_) {
+  o.fd_ = -1;
 }
 
 ObservableLog::~ObservableLog() {
-  if (f_) std::fclose(f_);
+  if (fd_ >= 0) ::close(fd_);
 }
 
 void ObservableLog::writeLine(const std::string& line) {
   const std::string out = line + "\n";
-  if (std::fwrite(out.data(), 1, out.size(), f_) != out.size() || std::fflush(f_) != 0)
-    throw std::runtime_error("cannot write to '" + path_ + "': " + std::strerror(errno));
+  size_t done = 0;
+  while (done < out.size()) {
+    const ssize_t w = ::write(fd_, out.data() + done, out.size() - done);
+    if (w < 0 && errno == EINTR) continue;
+    if (w <= 0) {
+      const int error = w < 0 ? errno : ENOSPC;
+      // Cut the partial line back off (best effort): the log stays valid line by line.
+      const int cut = ::ftruncate(fd_, bytes_);
+      (void)cut;
+      throw std::runtime_error("cannot write to '" + path_ + "': " + std::strerror(error));
+    }
+    done += static_cast<size_t>(w);
+  }
   bytes_ += static_cast<int64_t>(out.size());
 }
 
 void ObservableLog::write(const Sample& s) {
   writeLine(sampleToJson(s).dump());
+}
+
+json readObservableLogHeader(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error("cannot open '" + path + "'");
+  std::string line;
+  if (!std::getline(f, line)) throw std::runtime_error(path + ": empty log");
+  try {
+    return json::parse(line);
+  } catch (const json::parse_error&) {
+    throw std::runtime_error(path + ":1: the header line is not valid JSON");
+  }
 }
 
 LogContents readObservableLog(const std::string& path) {

@@ -1,8 +1,7 @@
 // observables.jsonl: a header line (scene, resolved parameters, version, scene hash, units)
-// then one JSON object per sample, each line flushed as it is written, so a log is valid line
-// by line whenever a run stops.
+// then one JSON object per sample. Each line goes to the file in one write; a write that fails
+// (full disk) is cut back off, so the log is valid line by line whenever a run stops.
 #pragma once
-#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -31,11 +30,11 @@ class ObservableLog {
   const std::string& path() const { return path_; }
 
  private:
-  ObservableLog(std::string path, std::FILE* f, int64_t bytes)
-      : path_(std::move(path)), f_(f), bytes_(bytes) {}
+  ObservableLog(std::string path, int fd, int64_t bytes)
+      : path_(std::move(path)), fd_(fd), bytes_(bytes) {}
   void writeLine(const std::string& line);
   std::string path_;
-  std::FILE* f_ = nullptr;
+  int fd_ = -1;
   int64_t bytes_ = 0;
 };
 
@@ -45,5 +44,7 @@ struct LogContents {
   std::vector<Sample> samples;
 };
 LogContents readObservableLog(const std::string& path);
+// Just the header line (the rest may be cut short by a crash or a full disk).
+nlohmann::json readObservableLogHeader(const std::string& path);
 
 }  // namespace shearlab
