@@ -54,7 +54,7 @@ struct Scene {
   // Numerics and sampling
   IntegratorKind integrator = IntegratorKind::OverdampedExplicit;
   BoundaryKind boundary = BoundaryKind::Walls;
-  double skin = 0.3;
+  double skin = 0.2;
   double sample_every = 0.05;    // strain between samples
   double transient_block = 2.0;  // strain per block when detecting the start-up transient
   double error_block = 1.0;      // strain per block for error bars
