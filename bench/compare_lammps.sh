@@ -15,6 +15,7 @@ export OMP_NUM_THREADS=1 OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cp "$peer/shear2d.in" "$work/"
+export SHEARLAB_BENCH_CACHE=${SHEARLAB_BENCH_CACHE:-$work}  # prepare each state once
 
 median() { sort -g | awk '{a[NR]=$1} END {print (NR % 2) ? a[(NR+1)/2] : (a[NR/2] + a[NR/2+1]) / 2}'; }
 
@@ -29,19 +30,25 @@ lammps_rate() {  # N ranks -> particle-steps/s of the sheared run (Loop time), o
   awk -v n="$N" -v s="$steps" '/^Loop time of/ {t=$4} END {printf "%.6g\n", n*s/t}' "$log"
 }
 
-shearlab_rate() {  # N threads -> median particle-steps/s over the repetitions
+shearlab_rate() {  # N threads -> particle-steps/s of one Google Benchmark repetition
   build/bench/shearlab_bench --benchmark_filter="BM_ShearStep/N:$1/threads:$2/friction:1/" \
-    --benchmark_repetitions="$reps" --benchmark_min_time=1 --benchmark_format=csv 2>/dev/null |
-    awk -F, '/_median"/ {for (i = 1; i <= NF; ++i) if ($i ~ /particle_steps_per_s/) c = i} 
-             NR == 1 {for (i = 1; i <= NF; ++i) if ($i == "particle_steps_per_s") c = i}
-             /_median"/ {print $c}'
+    --benchmark_min_time=2 --benchmark_format=csv 2>/dev/null |
+    awk -F, '/real_time",/ {r = $NF} END {print r}'
 }
 
-printf "%-8s %-6s %-16s %-16s %s\n" N cores "LAMMPS ps/s" "shearlab ps/s" "ratio"
+# Repetitions alternate LAMMPS and shearlab, so that both see the same machine (it is shared
+# and noisy); the ratio is taken per repetition and its median reported.
+printf "%-7s %-6s %-14s %-14s %-8s %s\n" N cores "LAMMPS ps/s" "shearlab ps/s" "ratio" "(ratios)"
 for config in "1000 1" "4000 1" "4000 2" "16000 1" "16000 2"; do
   set -- $config
-  l=$(for r in $(seq "$reps"); do lammps_rate "$1" "$2"; done | median)
-  s=$(shearlab_rate "$1" "$2")
-  printf "%-8s %-6s %-16.4g %-16.4g %.2f\n" "$1" "$2" "$l" "$s" "$(echo "$s / $l" | bc -l)"
+  ls=() ss=() rs=()
+  for r in $(seq "$reps"); do
+    l=$(lammps_rate "$1" "$2")
+    s=$(shearlab_rate "$1" "$2")
+    ls+=("$l") ss+=("$s") rs+=("$(awk -v a="$s" -v b="$l" 'BEGIN {printf "%.3f", a / b}')")
+  done
+  printf "%-7s %-6s %-14.4g %-14.4g %-8s %s\n" "$1" "$2" "$(printf '%s\n' "${ls[@]}" | median)" \
+    "$(printf '%s\n' "${ss[@]}" | median)" "$(printf '%s\n' "${rs[@]}" | median)" "${rs[*]}"
 done
-echo "(LAMMPS: Loop time of the sheared run, $reps reps, median; shearlab: Google Benchmark median of $reps)"
+echo "(medians of $reps alternating repetitions; LAMMPS: Loop time of the sheared run;"
+echo " shearlab: BM_ShearStep, frictional, >= 2 s per repetition)"
