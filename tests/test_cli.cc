@@ -143,9 +143,22 @@ TEST(Cli, ResumeOfAMissingFolderWritesNothing) {
   EXPECT_FALSE(fs::exists(missing));
 }
 
+// GCC and clang announce AddressSanitizer differently.
+#if defined(__SANITIZE_ADDRESS__)
+#define SHEARLAB_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define SHEARLAB_UNDER_ASAN 1
+#endif
+#endif
+
 TEST(Cli, RefusesScenesThatDoNotFitInMemory) {
   // Under an address-space limit of 1 GB, 5 million disks (about 4 GB) must be refused before
   // anything is allocated, whatever the machine has.
+#if defined(SHEARLAB_UNDER_ASAN)
+  GTEST_SKIP() << "AddressSanitizer reserves terabytes of shadow address space, so no binary "
+                  "built with it starts under ulimit -v; the Release suite runs this test";
+#endif
   const std::string preset = writePreset("huge.json", R"({"N": 5000000})");
   const std::string err = scratch("huge_err.txt");
   const std::string cmd = "bash -c \"ulimit -v 1000000 && '" + kBinary + "' run '" + preset +
