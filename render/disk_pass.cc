@@ -53,42 +53,20 @@ void main() {
 }
 )";
 
+// One triangle per disk, not a quad: llvmpipe's cost at 20,000 disks is per triangle (set-up
+// and binning), and an equilateral triangle around the circle is a third faster overall.
+const float kCorners[] = {0, 2, -1.7320508f, -1, 1.7320508f, -1};
+
 }  // namespace
 
 DiskPass::DiskPass()
     : program_("disk", kVertex, kFragment),
       uScale_(program_.uniform("uScale")),
       uOffset_(program_.uniform("uOffset")),
-      uPixel_(program_.uniform("uPixel")) {
-  glGenVertexArrays(1, &vao_);
-  glGenBuffers(1, &corners_);
-  glGenBuffers(1, &instances_);
-  glBindVertexArray(vao_);
-  // One triangle per disk, not a quad: llvmpipe's cost at 20,000 disks is per triangle (set-up
-  // and binning), and an equilateral triangle around the circle is a third faster overall.
-  const float corners[] = {0, 2, -1.7320508f, -1, 1.7320508f, -1};
-  glBindBuffer(GL_ARRAY_BUFFER, corners_);
-  glBufferData(GL_ARRAY_BUFFER, sizeof corners, corners, GL_STATIC_DRAW);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
-  glBindBuffer(GL_ARRAY_BUFFER, instances_);
-  const GLsizei stride = sizeof(DiskInstance);
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, stride,
-                        reinterpret_cast<void*>(offsetof(DiskInstance, x)));
-  glVertexAttribDivisor(1, 1);
-  glEnableVertexAttribArray(2);
-  glVertexAttribPointer(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride,
-                        reinterpret_cast<void*>(offsetof(DiskInstance, rgba)));
-  glVertexAttribDivisor(2, 1);
-  glBindVertexArray(0);
-  glBindBuffer(GL_ARRAY_BUFFER, 0);
-}
-
-DiskPass::~DiskPass() {
-  glDeleteBuffers(1, &instances_);
-  glDeleteBuffers(1, &corners_);
-  glDeleteVertexArrays(1, &vao_);
+      uPixel_(program_.uniform("uPixel")),
+      batch_(kCorners) {
+  batch_.attribute(1, 4, GL_FLOAT, GL_FALSE, offsetof(DiskInstance, x));
+  batch_.attribute(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(DiskInstance, rgba));
 }
 
 void DiskPass::draw(const std::vector<DiskInstance>& disks, const WorldToClip& view) {
@@ -97,13 +75,7 @@ void DiskPass::draw(const std::vector<DiskInstance>& disks, const WorldToClip& v
   glUniform2f(uScale_, view.scaleX, view.scaleY);
   glUniform2f(uOffset_, view.offsetX, view.offsetY);
   glUniform1f(uPixel_, view.unitsPerPixel);
-  glBindVertexArray(vao_);
-  glBindBuffer(GL_ARRAY_BUFFER, instances_);
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(disks.size() * sizeof(DiskInstance)), disks.data(),
-               GL_STREAM_DRAW);
-  glDrawArraysInstanced(GL_TRIANGLES, 0, 3, GLsizei(disks.size()));
-  glBindVertexArray(0);
-  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  batch_.draw(disks);
   glUseProgram(0);
 }
 

@@ -1,5 +1,8 @@
 #include "frame_recorder.h"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
 #include <future>
 #include <stdexcept>
 #include <utility>
@@ -7,6 +10,16 @@
 #include "bounded_queue.h"
 
 namespace shearlab {
+namespace {
+
+// On Linux a nice value set with the thread's id applies to that thread alone, and threads it
+// starts later inherit it. Best effort: a refusal leaves the normal priority.
+void lowerThisThreadsPriority() {
+  constexpr int kNiceness = 10;  // CFS weight 110 against 1024: about 10% of a shared core
+  setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), kNiceness);
+}
+
+}  // namespace
 
 struct FrameRecorder::Queues {
   struct Painted {
@@ -49,6 +62,7 @@ FrameRecorder::~FrameRecorder() {
 }
 
 void FrameRecorder::renderLoop(PainterFactory makePainter, std::promise<void>* started) {
+  if (options_.background) lowerThisThreadsPriority();
   std::unique_ptr<FramePainter> painter;
   try {
     painter = makePainter();
@@ -75,6 +89,7 @@ void FrameRecorder::renderLoop(PainterFactory makePainter, std::promise<void>* s
 }
 
 void FrameRecorder::writeLoop() {
+  if (options_.background) lowerThisThreadsPriority();
   while (auto frame = queues_->images.pop()) {
     try {
       sink_(frame->index, frame->image);

@@ -35,6 +35,10 @@ struct FrameRecorderOptions {
   size_t queueCapacity = 4;  // snapshots waiting to be painted, and images waiting to be written
   int writerThreads = 2;
   int64_t firstIndex = 0;  // index of the first submitted frame (resumed runs continue)
+  // The render and writer threads (and the rasteriser threads the GL driver starts from the
+  // render thread) run at a lower priority, so a stepping thread sharing their cores keeps
+  // its pace: frames then cost the run only the cores it leaves idle.
+  bool background = false;
   // Called once, on the submitting thread, the first time submit() has to wait.
   std::function<void()> onFirstWait;
 };

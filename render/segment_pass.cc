@@ -46,46 +46,21 @@ void main() {
 }
 )";
 
+// One triangle holding the segment's rectangle (as DiskPass, triangles are what llvmpipe pays
+// for): (0, -1), (2, -1), (0, 3) contains [0, 1] x [-1, 1].
+const float kCorners[] = {0, -1, 2, -1, 0, 3};
+
 }  // namespace
 
 SegmentPass::SegmentPass()
     : program_("segment", kVertex, kFragment),
       uScale_(program_.uniform("uScale")),
       uOffset_(program_.uniform("uOffset")),
-      uPixel_(program_.uniform("uPixel")) {
-  glGenVertexArrays(1, &vao_);
-  glGenBuffers(1, &corners_);
-  glGenBuffers(1, &instances_);
-  glBindVertexArray(vao_);
-  // One triangle holding the segment's rectangle (as DiskPass, triangles are what llvmpipe pays
-  // for): (0, -1), (2, -1), (0, 3) contains [0, 1] x [-1, 1].
-  const float corners[] = {0, -1, 2, -1, 0, 3};
-  glBindBuffer(GL_ARRAY_BUFFER, corners_);
-  glBufferData(GL_ARRAY_BUFFER, sizeof corners, corners, GL_STATIC_DRAW);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
-  glBindBuffer(GL_ARRAY_BUFFER, instances_);
-  const GLsizei stride = sizeof(SegmentInstance);
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, stride,
-                        reinterpret_cast<void*>(offsetof(SegmentInstance, x0)));
-  glVertexAttribDivisor(1, 1);
-  glEnableVertexAttribArray(2);
-  glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, stride,
-                        reinterpret_cast<void*>(offsetof(SegmentInstance, halfWidth)));
-  glVertexAttribDivisor(2, 1);
-  glEnableVertexAttribArray(3);
-  glVertexAttribPointer(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, stride,
-                        reinterpret_cast<void*>(offsetof(SegmentInstance, rgba)));
-  glVertexAttribDivisor(3, 1);
-  glBindVertexArray(0);
-  glBindBuffer(GL_ARRAY_BUFFER, 0);
-}
-
-SegmentPass::~SegmentPass() {
-  glDeleteBuffers(1, &instances_);
-  glDeleteBuffers(1, &corners_);
-  glDeleteVertexArrays(1, &vao_);
+      uPixel_(program_.uniform("uPixel")),
+      batch_(kCorners) {
+  batch_.attribute(1, 4, GL_FLOAT, GL_FALSE, offsetof(SegmentInstance, x0));
+  batch_.attribute(2, 1, GL_FLOAT, GL_FALSE, offsetof(SegmentInstance, halfWidth));
+  batch_.attribute(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(SegmentInstance, rgba));
 }
 
 void SegmentPass::draw(const std::vector<SegmentInstance>& segments, const WorldToClip& view) {
@@ -94,13 +69,7 @@ void SegmentPass::draw(const std::vector<SegmentInstance>& segments, const World
   glUniform2f(uScale_, view.scaleX, view.scaleY);
   glUniform2f(uOffset_, view.offsetX, view.offsetY);
   glUniform1f(uPixel_, view.unitsPerPixel);
-  glBindVertexArray(vao_);
-  glBindBuffer(GL_ARRAY_BUFFER, instances_);
-  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(segments.size() * sizeof(SegmentInstance)),
-               segments.data(), GL_STREAM_DRAW);
-  glDrawArraysInstanced(GL_TRIANGLES, 0, 3, GLsizei(segments.size()));
-  glBindVertexArray(0);
-  glBindBuffer(GL_ARRAY_BUFFER, 0);
+  batch_.draw(segments);
   glUseProgram(0);
 }
 

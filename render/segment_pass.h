@@ -1,4 +1,4 @@
-// All line segments of a kind (contacts, arrows) in one instanced draw: a triangle per segment
+// All line segments of a kind (contacts, arrows) in one draw call: a triangle per segment
 // holding its rectangle, with its own width and colour, edges antialiased in the fragment shader
 // (no glLineWidth, which core profiles cap at one pixel).
 #pragma once
@@ -6,13 +6,14 @@
 
 #include "periodic_images.h"
 #include "shader_program.h"
+#include "triangle_batch.h"
 
 namespace shearlab {
 
 class SegmentPass {
  public:
   SegmentPass();  // needs a current GL >= 3.3 context
-  ~SegmentPass();
+  ~SegmentPass() = default;
   SegmentPass(const SegmentPass&) = delete;
   SegmentPass& operator=(const SegmentPass&) = delete;
 
@@ -21,7 +22,7 @@ class SegmentPass {
  private:
   ShaderProgram program_;
   GLint uScale_, uOffset_, uPixel_;
-  GLuint vao_ = 0, corners_ = 0, instances_ = 0;
+  TriangleBatch<SegmentInstance> batch_;
 };
 
 }  // namespace shearlab

@@ -5,9 +5,11 @@
 #include <unistd.h>
 
 #include <omp.h>
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -272,6 +274,13 @@ void Run::startFrames() {
   nextFrameStep_ = shearing ? (sim_->state().step / framesEverySteps_ + 1) * framesEverySteps_ : 0;
   FrameRecorderOptions o;
   o.firstIndex = nextFrameStep_ / framesEverySteps_;
+  // Frames get the cores the engine leaves idle, below the stepping thread's priority, so
+  // they slow the run only when they cannot keep up. LP_NUM_THREADS sizes llvmpipe's
+  // rasteriser pool (read when the context is made; a user's own setting wins).
+  const int spareCores = std::max(1, omp_get_num_procs() - sim_->threads());
+  o.writerThreads = spareCores;
+  o.background = true;
+  ::setenv("LP_NUM_THREADS", std::to_string(spareCores).c_str(), 0);
   Progress* progress = progress_.get();
   o.onFirstWait = [progress] {
     progress->message(
