@@ -1,5 +1,5 @@
 # render/: two libraries.
-#   shearlab_render    draws a Snapshot into whatever OpenGL context is current (instanced disks,
+#   shearlab_render    draws a Snapshot into whatever OpenGL context is current (disks in one draw,
 #                      contact segments, colour modes, ImGui text and legends) and writes PNGs.
 #                      It calls plain GL and links NO GL provider: each executable links its own
 #                      (docs/rendering.md explains why).

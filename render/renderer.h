@@ -1,5 +1,5 @@
 // Draws one Snapshot into whatever OpenGL context is current, inside a given viewport: disks in
-// one instanced call (periodic images across x = 0 / Lx), contacts and arrows as batches of
+// one draw call (periodic images across x = 0 / Lx), contacts and arrows as batches of
 // segments, then the text header and the colour mode's legend through ImGui. It never creates
 // a window or a context (see gl_context.h).
 #pragma once

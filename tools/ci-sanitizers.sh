@@ -35,11 +35,17 @@ run_tsan() {
   echo "== ThreadSanitizer (threaded tests)"
   local archer
   archer=$(ls /usr/lib/llvm-*/lib/libarcher.so 2> /dev/null | sort -V | tail -n 1 || true)
-  if ! command -v clang++ > /dev/null || [ -z "$archer" ]; then
-    echo "ci-sanitizers: ThreadSanitizer SKIPPED: needs clang++ and LLVM's OpenMP with Archer" \
-      "(Debian: clang libomp-dev); with libgomp TSan cannot see OpenMP barriers" >&2
+  if ! command -v clang++ > /dev/null || [ -z "$archer" ] ||
+    ! echo 'int main() {}' | clang++ -fsanitize=thread -x c++ - -o "${TMPDIR:-/tmp}/tsan-probe.$$" 2> /dev/null; then
+    echo "ci-sanitizers: ThreadSanitizer cannot run here: needs clang++ with its TSan runtime and" \
+      "LLVM's OpenMP with Archer (Debian: clang libclang-rt-dev libomp-dev); with libgomp TSan" \
+      "cannot see OpenMP barriers" >&2
+    # On a developer's machine that is a skip; in CI a missing sanitizer must not pass unseen.
+    [ -n "${CI:-}" ] && return 1
+    echo "ci-sanitizers: ThreadSanitizer SKIPPED" >&2
     return 0
   fi
+  rm -f "${TMPDIR:-/tmp}/tsan-probe.$$"
   cmake -S . -B "$tsan_dir" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DCMAKE_CXX_FLAGS="-fsanitize=thread" \
     -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=thread" "${configure_flags[@]}" > /dev/null
