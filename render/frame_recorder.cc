@@ -3,6 +3,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <future>
 #include <stdexcept>
 #include <utility>
@@ -15,8 +16,9 @@ namespace {
 // On Linux a nice value set with the thread's id applies to that thread alone, and threads it
 // starts later inherit it. Best effort: a refusal leaves the normal priority.
 void lowerThisThreadsPriority() {
-  constexpr int kNiceness = 10;  // CFS weight 110 against 1024: about 10% of a shared core
-  setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), kNiceness);
+  constexpr int kNicer = 10;  // CFS weight 1/10 of the stepping thread's on a shared core
+  const auto self = static_cast<id_t>(gettid());
+  setpriority(PRIO_PROCESS, self, std::min(19, getpriority(PRIO_PROCESS, self) + kNicer));
 }
 
 }  // namespace

@@ -1,7 +1,10 @@
 // FrameRecorder: every submitted frame is written, in order, and a slow sink makes submit()
 // wait instead of dropping frames.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <set>
@@ -129,6 +132,49 @@ TEST(FrameRecorder, SinkFailureSurfacesAtSubmitOrFinish) {
       },
       std::runtime_error);
   EXPECT_THROW(recorder.finish(), std::runtime_error);
+}
+
+int threadNiceness() {
+  return getpriority(PRIO_PROCESS, static_cast<id_t>(gettid()));
+}
+
+// Paints like NumberPainter and notes the render thread's priority.
+class PriorityNotingPainter : public NumberPainter {
+ public:
+  explicit PriorityNotingPainter(std::atomic<int>* nice) : nice_(nice) {}
+  RgbaImage paint(const Snapshot& s) override {
+    *nice_ = threadNiceness();
+    return NumberPainter::paint(s);
+  }
+
+ private:
+  std::atomic<int>* nice_;
+};
+
+// In the background the frame threads yield to the stepping thread (a higher nice value);
+// the submitting thread keeps its own priority; without the option nothing changes.
+TEST(FrameRecorder, BackgroundFrameThreadsRunBelowTheSubmittersPriority) {
+  const int own = threadNiceness();
+  if (own >= 19) GTEST_SKIP() << "already at the lowest priority";
+  for (const bool background : {true, false}) {
+    std::atomic<int> painterNice{-100}, sinkNice{-100};
+    FrameRecorderOptions options;
+    options.background = background;
+    options.writerThreads = 1;
+    FrameRecorder recorder([&] { return std::make_unique<PriorityNotingPainter>(&painterNice); },
+                           [&](int64_t, const RgbaImage&) { sinkNice = threadNiceness(); },
+                           options);
+    recorder.submit(numberedSnapshot(0));
+    recorder.finish();
+    EXPECT_EQ(threadNiceness(), own);
+    if (background) {
+      EXPECT_GT(painterNice.load(), own);
+      EXPECT_GT(sinkNice.load(), own);
+    } else {
+      EXPECT_EQ(painterNice.load(), own);
+      EXPECT_EQ(sinkNice.load(), own);
+    }
+  }
 }
 
 TEST(FrameRecorder, BadSettingsAreRejectedBeforeAnyThreadStarts) {
