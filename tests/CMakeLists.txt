@@ -12,6 +12,7 @@ add_executable(shearlab_tests
   test_hard_cases.cc
   test_neighbors.cc
   test_presets.cc
+  test_shipped_presets.cc
   test_regression.cc
   test_stability.cc
   test_steady_state.cc
