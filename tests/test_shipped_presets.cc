@@ -28,7 +28,10 @@ namespace {
 
 namespace fs = std::filesystem;
 const std::string kPresets = std::string(SHEARLAB_SOURCE_DIR) + "/presets";
-constexpr double kStrainChecked = 1.0;  // past the start-up peak of overlaps (0.5 at mu_p = 10)
+// Each preset runs to its end if that costs under kFullRunBudget particle-steps (the demo),
+// otherwise its first strain: past the start-up peak of overlaps (0.5 at mu_p = 10).
+constexpr double kStrainChecked = 1.0;
+constexpr double kFullRunBudget = 3e8;
 
 std::vector<std::string> shippedPresets() {
   std::vector<std::string> names;
@@ -45,7 +48,9 @@ TEST_P(ShippedPreset, PreparesAndShearsItsFirstStrainsWithinTheGuards) {
   GTEST_SKIP() << "minutes of stepping under AddressSanitizer; the Release suite runs it";
 #endif
   Scene scene = loadPreset(kPresets + "/" + GetParam() + ".json");
-  scene.strain = std::min(scene.strain, kStrainChecked);
+  const double perStrain = static_cast<double>(scene.N) / (scene.gammaDot() * scene.dt());
+  if (perStrain * scene.strain > kFullRunBudget)
+    scene.strain = std::min(scene.strain, kStrainChecked);
   Simulation sim(scene, 1);
   double overlapMax = 0;
   int64_t samples = 0;
@@ -59,6 +64,19 @@ TEST_P(ShippedPreset, PreparesAndShearsItsFirstStrainsWithinTheGuards) {
     if (auto bad = checkState(sim)) FAIL() << GetParam() << ": " << *bad;
   }
   EXPECT_GT(samples, 0);
+  // No free disk got out through a wall: none beyond the outermost grain of either wall (a
+  // one-grain wall strip has holes that disks squeeze through; docs/reliability.md).
+  const Particles& p = sim.state().p;
+  double topOuter = -1e300, bottomOuter = 1e300;
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] == static_cast<uint8_t>(Kind::TopWall)) topOuter = std::max(topOuter, p.y[i]);
+    if (p.kind[i] == static_cast<uint8_t>(Kind::BottomWall))
+      bottomOuter = std::min(bottomOuter, p.y[i]);
+  }
+  int escaped = 0;
+  for (size_t i = 0; i < p.size(); ++i)
+    escaped += p.isFree(i) && (p.y[i] > topOuter || p.y[i] < bottomOuter);
+  EXPECT_EQ(escaped, 0) << GetParam() << ": free disks beyond the outermost wall grains";
   EXPECT_TRUE(sim.warnings().empty()) << GetParam() << ": " << sim.warnings().front();
   // The guard's bound is the preset's own; a preset that needs to raise it says why.
   EXPECT_LT(overlapMax, scene.max_overlap);
