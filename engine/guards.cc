@@ -1,5 +1,6 @@
 #include "guards.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <vector>
@@ -126,12 +127,24 @@ std::optional<std::string> runawayOrEscape(const Simulation& sim) {
       << 4 * expected + 10 << "]" << where(sim);
     return m.str();
   }
+  // Out means beyond the outermost grain of a wall: a disk resting on the far side of a
+  // wall strip has passed through it, however thin the strip.
   const Particles& p = s.p;
+  double topOuter = w.yTop + 2, bottomOuter = w.yBottom - 2;  // until wall grains exist
+  bool topGrains = false, bottomGrains = false;
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (p.kind[i] == static_cast<uint8_t>(Kind::TopWall))
+      topOuter = topGrains ? std::max(topOuter, p.y[i]) : p.y[i], topGrains = true;
+    else if (p.kind[i] == static_cast<uint8_t>(Kind::BottomWall))
+      bottomOuter = bottomGrains ? std::min(bottomOuter, p.y[i]) : p.y[i], bottomGrains = true;
+  }
   for (size_t i = 0; i < p.size(); ++i) {
     if (!p.isFree(i)) continue;
-    if (p.y[i] > w.yTop + 2 || p.y[i] < w.yBottom - 2) {
-      m << "disk " << p.id[i] << " escaped through a wall (y = " << p.y[i] << ", walls at "
-        << w.yBottom << " and " << w.yTop << ")" << where(sim);
+    if (p.y[i] > topOuter || p.y[i] < bottomOuter) {
+      m << "disk " << p.id[i] << " escaped through a wall (y = " << p.y[i]
+        << ", beyond the wall's outermost grain at " << (p.y[i] > topOuter ? topOuter : bottomOuter)
+        << "; walls at " << w.yBottom << " and " << w.yTop
+        << "): a thicker wall_thickness closes the holes" << where(sim);
       return m.str();
     }
   }

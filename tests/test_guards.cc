@@ -4,6 +4,8 @@
 // after flushing its log and names the last good checkpoint.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <Eigen/Dense>
 #include <cmath>
 #include <limits>
@@ -146,6 +148,18 @@ TEST(Guards, WallRunawayAndEscapedDisksAreDiagnosed) {
     State& s = sim.stateForFaultInjection();
     s.p.y[freeDisk(sim, 5)] = s.walls.yTop + 10;
     EXPECT_TRUE(contains(checkState(sim), "disk 5 escaped through a wall"));
+  }
+  {
+    // Just past the top wall's outermost grain is out, although still close to the wall line
+    // (how disks that squeezed through a one-grain wall sat; docs/reliability.md).
+    Simulation sim = sheared();
+    State& s = sim.stateForFaultInjection();
+    double outer = -1e300;
+    for (size_t i = 0; i < s.p.size(); ++i)
+      if (s.p.kind[i] == static_cast<uint8_t>(Kind::TopWall)) outer = std::max(outer, s.p.y[i]);
+    ASSERT_LT(outer + 0.3, s.walls.yTop + 2) << "the old bound would have caught this anyway";
+    s.p.y[freeDisk(sim, 7)] = outer + 0.3;
+    EXPECT_TRUE(contains(checkState(sim), "disk 7 escaped through a wall"));
   }
 }
 
