@@ -59,12 +59,7 @@ const float kCorners[] = {0, 2, -1.7320508f, -1, 1.7320508f, -1};
 
 }  // namespace
 
-DiskPass::DiskPass()
-    : program_("disk", kVertex, kFragment),
-      uScale_(program_.uniform("uScale")),
-      uOffset_(program_.uniform("uOffset")),
-      uPixel_(program_.uniform("uPixel")),
-      batch_(kCorners) {
+DiskPass::DiskPass() : program_("disk", kVertex, kFragment), view_(program_), batch_(kCorners) {
   batch_.attribute(1, 4, GL_FLOAT, GL_FALSE, offsetof(DiskInstance, x));
   batch_.attribute(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(DiskInstance, rgba));
 }
@@ -72,9 +67,7 @@ DiskPass::DiskPass()
 void DiskPass::draw(const std::vector<DiskInstance>& disks, const WorldToClip& view) {
   if (disks.empty()) return;
   glUseProgram(program_.id());
-  glUniform2f(uScale_, view.scaleX, view.scaleY);
-  glUniform2f(uOffset_, view.offsetX, view.offsetY);
-  glUniform1f(uPixel_, view.unitsPerPixel);
+  view_.set(view);
   batch_.draw(disks);
   glUseProgram(0);
 }

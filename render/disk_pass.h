@@ -20,7 +20,7 @@ class DiskPass {
 
  private:
   ShaderProgram program_;
-  GLint uScale_, uOffset_, uPixel_;
+  WorldToClipUniforms view_;
   TriangleBatch<DiskInstance> batch_;
 };
 

@@ -53,11 +53,7 @@ const float kCorners[] = {0, -1, 2, -1, 0, 3};
 }  // namespace
 
 SegmentPass::SegmentPass()
-    : program_("segment", kVertex, kFragment),
-      uScale_(program_.uniform("uScale")),
-      uOffset_(program_.uniform("uOffset")),
-      uPixel_(program_.uniform("uPixel")),
-      batch_(kCorners) {
+    : program_("segment", kVertex, kFragment), view_(program_), batch_(kCorners) {
   batch_.attribute(1, 4, GL_FLOAT, GL_FALSE, offsetof(SegmentInstance, x0));
   batch_.attribute(2, 1, GL_FLOAT, GL_FALSE, offsetof(SegmentInstance, halfWidth));
   batch_.attribute(3, 4, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(SegmentInstance, rgba));
@@ -66,9 +62,7 @@ SegmentPass::SegmentPass()
 void SegmentPass::draw(const std::vector<SegmentInstance>& segments, const WorldToClip& view) {
   if (segments.empty()) return;
   glUseProgram(program_.id());
-  glUniform2f(uScale_, view.scaleX, view.scaleY);
-  glUniform2f(uOffset_, view.offsetX, view.offsetY);
-  glUniform1f(uPixel_, view.unitsPerPixel);
+  view_.set(view);
   batch_.draw(segments);
   glUseProgram(0);
 }

@@ -21,7 +21,7 @@ class SegmentPass {
 
  private:
   ShaderProgram program_;
-  GLint uScale_, uOffset_, uPixel_;
+  WorldToClipUniforms view_;
   TriangleBatch<SegmentInstance> batch_;
 };
 

@@ -70,4 +70,15 @@ GLint ShaderProgram::uniform(const char* name) const {
   return location;
 }
 
+WorldToClipUniforms::WorldToClipUniforms(const ShaderProgram& program)
+    : scale_(program.uniform("uScale")),
+      offset_(program.uniform("uOffset")),
+      pixel_(program.uniform("uPixel")) {}
+
+void WorldToClipUniforms::set(const WorldToClip& view) const {
+  glUniform2f(scale_, view.scaleX, view.scaleY);
+  glUniform2f(offset_, view.offsetX, view.offsetY);
+  glUniform1f(pixel_, view.unitsPerPixel);
+}
+
 }  // namespace shearlab

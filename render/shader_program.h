@@ -28,4 +28,14 @@ struct WorldToClip {
   float unitsPerPixel = 1;  // for antialiasing edges one pixel wide
 };
 
+// The uniforms of a program that draws in world units: vec2 uScale, uOffset; float uPixel.
+class WorldToClipUniforms {
+ public:
+  explicit WorldToClipUniforms(const ShaderProgram& program);
+  void set(const WorldToClip& view) const;  // into the program in use
+
+ private:
+  GLint scale_, offset_, pixel_;
+};
+
 }  // namespace shearlab
