@@ -130,14 +130,9 @@ std::optional<std::string> runawayOrEscape(const Simulation& sim) {
   // Out means beyond the outermost grain of a wall: a disk resting on the far side of a
   // wall strip has passed through it, however thin the strip.
   const Particles& p = s.p;
-  double topOuter = w.yTop + 2, bottomOuter = w.yBottom - 2;  // until wall grains exist
-  bool topGrains = false, bottomGrains = false;
-  for (size_t i = 0; i < p.size(); ++i) {
-    if (p.kind[i] == static_cast<uint8_t>(Kind::TopWall))
-      topOuter = topGrains ? std::max(topOuter, p.y[i]) : p.y[i], topGrains = true;
-    else if (p.kind[i] == static_cast<uint8_t>(Kind::BottomWall))
-      bottomOuter = bottomGrains ? std::min(bottomOuter, p.y[i]) : p.y[i], bottomGrains = true;
-  }
+  const auto top = p.heightRange(Kind::TopWall), bottom = p.heightRange(Kind::BottomWall);
+  const double topOuter = top ? top->second : w.yTop + 2;  // until wall grains exist
+  const double bottomOuter = bottom ? bottom->first : w.yBottom - 2;
   for (size_t i = 0; i < p.size(); ++i) {
     if (!p.isFree(i)) continue;
     if (p.y[i] > topOuter || p.y[i] < bottomOuter) {

@@ -32,4 +32,16 @@ size_t Particles::countKind(Kind k) const {
   return static_cast<size_t>(std::count(kind.begin(), kind.end(), static_cast<uint8_t>(k)));
 }
 
+std::optional<std::pair<double, double>> Particles::heightRange(Kind k) const {
+  std::optional<std::pair<double, double>> range;
+  for (size_t i = 0; i < size(); ++i) {
+    if (kind[i] != static_cast<uint8_t>(k)) continue;
+    if (!range)
+      range.emplace(y[i], y[i]);
+    else
+      range->first = std::min(range->first, y[i]), range->second = std::max(range->second, y[i]);
+  }
+  return range;
+}
+
 }  // namespace shearlab

@@ -3,6 +3,8 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <optional>
+#include <utility>
 #include <vector>
 
 namespace shearlab {
@@ -26,6 +28,8 @@ struct Particles {
   void permute(const std::vector<int32_t>& order);
   bool isFree(size_t i) const { return kind[i] == static_cast<uint8_t>(Kind::Free); }
   size_t countKind(Kind k) const;
+  // Lowest and highest centre height of the grains of kind k; nothing when there are none.
+  std::optional<std::pair<double, double>> heightRange(Kind k) const;
 };
 
 // Rigid rough walls: the bottom one at rest, the top one driven along x at U = gamma_dot H and

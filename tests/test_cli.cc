@@ -14,6 +14,7 @@
 
 #include "engine/io/observable_log.h"
 #include "engine/io/xyz.h"
+#include "sanitizer_build.h"
 
 namespace shearlab {
 namespace {
@@ -142,15 +143,6 @@ TEST(Cli, ResumeOfAMissingFolderWritesNothing) {
   EXPECT_NE(r.err.find("not a folder holding a run"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(missing));
 }
-
-// GCC and clang announce AddressSanitizer differently.
-#if defined(__SANITIZE_ADDRESS__)
-#define SHEARLAB_UNDER_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define SHEARLAB_UNDER_ASAN 1
-#endif
-#endif
 
 TEST(Cli, RefusesScenesThatDoNotFitInMemory) {
   // Under an address-space limit of 1 GB, 5 million disks (about 4 GB) must be refused before

@@ -154,9 +154,7 @@ TEST(Guards, WallRunawayAndEscapedDisksAreDiagnosed) {
     // (how disks that squeezed through a one-grain wall sat; docs/reliability.md).
     Simulation sim = sheared();
     State& s = sim.stateForFaultInjection();
-    double outer = -1e300;
-    for (size_t i = 0; i < s.p.size(); ++i)
-      if (s.p.kind[i] == static_cast<uint8_t>(Kind::TopWall)) outer = std::max(outer, s.p.y[i]);
+    const double outer = s.p.heightRange(Kind::TopWall).value().second;
     ASSERT_LT(outer + 0.3, s.walls.yTop + 2) << "the old bound would have caught this anyway";
     s.p.y[freeDisk(sim, 7)] = outer + 0.3;
     EXPECT_TRUE(contains(checkState(sim), "disk 7 escaped through a wall"));

@@ -13,15 +13,7 @@
 #include "engine/guards.h"
 #include "engine/io/preset.h"
 #include "engine/simulation.h"
-
-// GCC and clang announce AddressSanitizer differently.
-#if defined(__SANITIZE_ADDRESS__)
-#define SHEARLAB_UNDER_ASAN 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define SHEARLAB_UNDER_ASAN 1
-#endif
-#endif
+#include "sanitizer_build.h"
 
 namespace shearlab {
 namespace {
@@ -67,15 +59,11 @@ TEST_P(ShippedPreset, PreparesAndShearsItsFirstStrainsWithinTheGuards) {
   // No free disk got out through a wall: none beyond the outermost grain of either wall (a
   // one-grain wall strip has holes that disks squeeze through; docs/reliability.md).
   const Particles& p = sim.state().p;
-  double topOuter = -1e300, bottomOuter = 1e300;
-  for (size_t i = 0; i < p.size(); ++i) {
-    if (p.kind[i] == static_cast<uint8_t>(Kind::TopWall)) topOuter = std::max(topOuter, p.y[i]);
-    if (p.kind[i] == static_cast<uint8_t>(Kind::BottomWall))
-      bottomOuter = std::min(bottomOuter, p.y[i]);
-  }
+  const auto top = p.heightRange(Kind::TopWall), bottom = p.heightRange(Kind::BottomWall);
+  ASSERT_TRUE(top && bottom) << "both walls have grains";
   int escaped = 0;
   for (size_t i = 0; i < p.size(); ++i)
-    escaped += p.isFree(i) && (p.y[i] > topOuter || p.y[i] < bottomOuter);
+    escaped += p.isFree(i) && (p.y[i] > top->second || p.y[i] < bottom->first);
   EXPECT_EQ(escaped, 0) << GetParam() << ": free disks beyond the outermost wall grains";
   EXPECT_TRUE(sim.warnings().empty()) << GetParam() << ": " << sim.warnings().front();
   // The guard's bound is the preset's own; a preset that needs to raise it says why.
