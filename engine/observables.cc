@@ -46,6 +46,14 @@ constexpr SampleField kSampleFields[] = {
     {"D_roll", &Sample::D_roll},
     {"D_normal", &Sample::D_normal},
     {"energy_residual", &Sample::energy_residual},
+    {"gamma_dot", &Sample::gamma_dot},
+    {"Omega", &Sample::Omega},
+    {"Dt_visc", &Sample::Dt_visc},
+    {"Dt_slid", &Sample::Dt_slid},
+    {"Dt_roll", &Sample::Dt_roll},
+    {"Dt_cont", &Sample::Dt_cont},
+    {"cont_visc_ratio", &Sample::cont_visc_ratio},
+    {"preshear", &Sample::preshear},
     {"overlap_max", &Sample::overlap_max},
     {"overlap_mean", &Sample::overlap_mean},
     {"omega_mean", &Sample::omega_mean},
@@ -110,6 +118,15 @@ Sample measureSample(const SampleInputs& in, const IntervalSums& iv, const Conta
   out.D_roll = cp.rolling / steps;
   out.D_normal = cp.normal / steps;
   out.energy_residual = std::abs(out.P_ext - out.D_visc - out.D_slid - out.D_roll) / out.P_ext;
+  out.gamma_dot = in.gammaDot;
+  out.Omega = s.Lx * out.H;
+  const double norm = out.Omega * out.p * in.gammaDot;
+  out.Dt_visc = out.D_visc / norm;
+  out.Dt_slid = out.D_slid / norm;
+  out.Dt_roll = out.D_roll / norm;
+  out.Dt_cont = (out.D_slid + out.D_roll) / norm;
+  out.cont_visc_ratio = (out.D_slid + out.D_roll) / out.D_visc;
+  out.preshear = in.preshear ? 1.0 : 0.0;
 
   // Bulk slab, a margin away from the wall surfaces. Positions are taken back to the step the
   // velocities and contact forces belong to (y_n = y - v_y dt).

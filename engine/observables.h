@@ -31,6 +31,13 @@ struct Sample {
   double phi = 0, L = 0, L_T = 0, L_R = 0, chi = 0, z = 0;
   double P_ext = 0, D_visc = 0, D_slid = 0, D_roll = 0, D_normal = 0;
   double energy_residual = 0;  // |P_ext - D_visc - D_slid - D_roll| / P_ext
+  double gamma_dot = 0;        // imposed shear rate of the interval
+  double Omega = 0;            // sheared area L_x H, interval mean
+  // Normalised dissipations D~ = D / (Omega p gamma_dot) with this sample's measured p; in a
+  // steady state mu = D~_visc + D~_cont (D_cont = D_slid + D_roll).
+  double Dt_visc = 0, Dt_slid = 0, Dt_roll = 0, Dt_cont = 0;
+  double cont_visc_ratio = 0;  // D_cont / D_visc: the regime criterion (1 on the boundary)
+  double preshear = 0;         // 1 while the start-up pre-shear runs (never a steady window)
   double overlap_max = 0, overlap_mean = 0;
   double omega_mean = 0;  // mean angular velocity of bulk disks
   double contacts = 0, bulk_disks = 0, bulk_contacts = 0, sliding_contacts = 0;
@@ -51,6 +58,7 @@ struct SampleInputs {
   double gammaDot;
   double dt;
   double bulkMargin;
+  bool preshear = false;
 };
 
 Sample measureSample(const SampleInputs& in, const IntervalSums& interval,

@@ -322,7 +322,7 @@ void Simulation::changeParameters(const Scene& next) {
 // ---- checkpoint state ---------------------------------------------------------------------
 
 namespace {
-constexpr uint32_t kStateFormat = 1;
+constexpr uint32_t kStateFormat = 2;  // 2: Sample gained gamma_dot, Omega, D~, preshear
 
 void putParticles(BinaryWriter& o, const Particles& p) {
   for (auto* a : {&p.x, &p.y, &p.R, &p.vx, &p.vy, &p.w, &p.theta, &p.fx, &p.fy, &p.tq}) o.put(*a);
