@@ -12,6 +12,7 @@ add_library(shearlab_engine STATIC
   scene_schema.cc
   simulation.cc
   state.cc
+  wall_strips.cc
   steady_state.cc
 )
 target_include_directories(shearlab_engine PUBLIC ${PROJECT_SOURCE_DIR})

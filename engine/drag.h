@@ -7,8 +7,10 @@ namespace shearlab {
 
 struct AffineFlow {
   double gammaDot = 0;
-  double origin = 0;  // y_b
+  double origin = 0;    // y_b
+  double dilation = 0;  // (dH/dt) / H: nonzero only while the start-up pre-shear runs
   double vx(double y) const { return gammaDot * (y - origin); }
+  double vy(double y) const { return dilation * (y - origin); }
   double omega() const { return -0.5 * gammaDot; }
 };
 

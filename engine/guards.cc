@@ -188,7 +188,9 @@ StabilityEstimate explicitStability(const Simulation& sim, int iterations) {
       wt[i] = 1 / std::sqrt(translationalDrag());
       if (friction) wr[i] = 1 / std::sqrt(rotationalDrag(p.R[i]));
     }
-  const bool wallMoves = shearing(sim) || sim.phase() == Phase::Relax;
+  // In the pre-shear the packing follows the wall affinely: that mode is soft by construction
+  // (Simulation::setTopWallDrag), and relative to it the wall is as good as fixed.
+  const bool wallMoves = (shearing(sim) && !sim.inPreshear()) || sim.phase() == Phase::Relax;
   const double ww = wallMoves && s.walls.drag > 0 ? 1 / std::sqrt(s.walls.drag) : 0.0;
 
   std::vector<double> v(3 * n + 1, 0.0), g(3 * n + 1, 0.0);

@@ -43,7 +43,7 @@ void integrateRow(State& s, const NeighborList& nl, const AffineFlow& flow, doub
         if (u > cap) ux *= cap / u, uy *= cap / u;
       }
       vx = vax + ux;
-      vy = uy;
+      vy = flow.vy(p.y[i]) + uy;
       const double Ri = p.R[i];
       if (Friction) {
         double dw = p.tq[i] / rotationalDrag(Ri);
@@ -101,6 +101,8 @@ StepRecord OverdampedExplicit::step(State& s, NeighborList& nl, Boundary* bounda
   if (boundary) {
     flow.origin = boundary->affineOrigin(s);
     rec.walls = boundary->imposeVelocities(s, in.gammaDot);
+    if (in.holdTopWall) s.walls.topVy = 0;
+    if (in.affineDilation) flow.dilation = s.walls.topVy / s.walls.gap();
     if (in.maxDisplacement > 0) {  // preparation: the wall obeys the same cap
       double& vy = s.walls.topVy;
       if (std::abs(vy) * in.dt > in.maxDisplacement)

@@ -24,6 +24,10 @@ struct StepInputs {
   const Sedimentation* sedimentation = nullptr;  // only while preparing
   double maxDisplacement = 0;                    // > 0: cap per step (preparation)
   bool previousValid = false;                    // stored velocities belong to the last step
+  bool holdTopWall = false;                      // the gap stays fixed (overlap relaxation)
+  // Pre-shear barostat: the affine flow follows the top wall's motion, V^a_y = (y - y_b)
+  // dH/dt / H, so the packing dilates or compacts as a whole against the wall's drag alone.
+  bool affineDilation = false;
   int threads = 1;
 };
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "boundaries.h"
+#include "wall_strips.h"
 
 namespace shearlab {
 namespace {
@@ -214,41 +215,57 @@ void buildWallsFromSediment(State& st, const Scene& s) {
   st.nFree = s.N;
 }
 
+double estimatedFlowPhi(double J, double mu_p) {
+  const double phiC = 0.84 - 0.04 * mu_p / (mu_p + 0.3);
+  return phiC - 0.4 * std::pow(J, 0.35);
+}
+
+double directStartPhi(const Scene& s) {
+  if (s.initial_phi > 0) return s.initial_phi;
+  return std::clamp(estimatedFlowPhi(s.J, s.mu_p) - 0.02, 0.45, 0.8);
+}
+
 void placeDirect(State& st, const Scene& s, Rng& rng) {
   st.Lx = boxWidth(s);
   const double area = expectedDiskArea(s);
-  const Layout wallGrid = latticeFor(st.Lx, area / kPackedPhi, 0.0);
-  const Layout freeGrid = latticeFor(st.Lx, area / s.initial_phi, 0.0);
-  const int wallRows = static_cast<int>(std::floor(s.wall_thickness / wallGrid.dy - 1e-9)) + 1;
-  const size_t nWall = static_cast<size_t>(wallRows) * static_cast<size_t>(wallGrid.columns);
-  const auto d = drawDiameters(s, static_cast<size_t>(s.N) + 2 * nWall, rng);
-  size_t next = 0;
-  st.p = Particles{};
-  auto wallStrip = [&](double y0, Kind kind) {
-    for (int r = 0; r < wallRows; ++r)
-      for (int c = 0; c < wallGrid.columns; ++c)
-        addGrain(st.p, (c + 0.5 * (r % 2)) * wallGrid.dx, y0 + r * wallGrid.dy, d[next++], kind);
+  const double phi = directStartPhi(s);
+  const Layout freeGrid = latticeFor(st.Lx, area / phi, 0.0);
+  const auto bottom = sedimentedStrip(s, st.Lx, rng);
+  const auto top = sedimentedStrip(s, st.Lx, rng);
+  auto highest = [](const std::vector<StripGrain>& strip) {
+    double h = -INFINITY;
+    for (const auto& g : strip) h = std::max(h, g.y + g.R);
+    return h;
   };
-  wallStrip(0.0, Kind::BottomWall);
-  const double freeLo = (wallRows - 0.5) * wallGrid.dy + 0.5 * freeGrid.dy;
-  double freeHi = freeLo;
+  st.p = Particles{};
+  for (const auto& g : bottom) addGrain(st.p, g.x, g.y, 2 * g.R, Kind::BottomWall);
+  // Free disks between the bottom strip's highest bump and the top strip's lowest one, at phi
+  // over that height (the valleys between the bumps make the start a little looser still).
+  const double freeLo = highest(bottom);
+  const double height = static_cast<double>(s.N) * area / (phi * st.Lx);
+  const auto d = drawDiameters(s, static_cast<size_t>(s.N), rng);
   if (s.initial_layout == InitialLayout::Lattice) {
+    const double dy = height / std::ceil(static_cast<double>(s.N) / freeGrid.columns);
     for (int64_t k = 0; k < s.N; ++k) {
       const int64_t r = k / freeGrid.columns, c = k % freeGrid.columns;
-      const double jx = rng.uniform(-0.1, 0.1) * freeGrid.dx,
-                   jy = rng.uniform(-0.1, 0.1) * freeGrid.dy;
-      const double y = freeLo + r * freeGrid.dy + jy;
-      addGrain(st.p, (c + 0.5 * (r % 2)) * freeGrid.dx + jx, y, d[next++], Kind::Free);
-      freeHi = std::max(freeHi, freeLo + r * freeGrid.dy);
+      const double jx = rng.uniform(-0.1, 0.1) * freeGrid.dx, jy = rng.uniform(-0.1, 0.1) * dy;
+      addGrain(st.p, (c + 0.5 * (r % 2)) * freeGrid.dx + jx, freeLo + (r + 0.5) * dy + jy, d[k],
+               Kind::Free);
     }
   } else {
-    const double height = static_cast<double>(s.N) * area / (s.initial_phi * st.Lx);
+    // Stratified heights, not independent ones: N independent heights leave slabs of a few
+    // hundred disks +-8% denser or looser, a gradient across the gap that only drag-limited
+    // consolidation (slower than the whole run) could even out. One height per stratum of
+    // height/N makes the density uniform across the gap; x stays uniform and independent (a
+    // quasi-random x sequence would tilt the arrangement, and a tilted wall grips one way).
     for (int64_t k = 0; k < s.N; ++k)
-      addGrain(st.p, rng.uniform(0, st.Lx), freeLo - 0.5 * freeGrid.dy + rng.uniform(0, height),
-               d[next++], Kind::Free);
-    freeHi = freeLo - 0.5 * freeGrid.dy + height - 0.5 * freeGrid.dy;
+      addGrain(st.p, rng.uniform(0, st.Lx), freeLo + (k + rng.uniform(0, 1)) * height / s.N, d[k],
+               Kind::Free);
   }
-  wallStrip(freeHi + 0.5 * freeGrid.dy + 0.5 * wallGrid.dy, Kind::TopWall);
+  // The top strip turned by 180 degrees, its rough side facing the free disks: the shear
+  // cell's own symmetry (x, y) -> (-x, -y) then maps one wall's statistics onto the other's.
+  const double mirror = freeLo + height + highest(top);
+  for (const auto& g : top) addGrain(st.p, st.Lx - g.x, mirror - g.y, 2 * g.R, Kind::TopWall);
   std::vector<uint8_t> keep(st.p.size(), 1);
   compact(st.p, keep);
   st.nFree = s.N;

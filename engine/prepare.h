@@ -34,7 +34,15 @@ void placeForSedimentation(State& st, const Scene& s, Rng& rng);
 double sedimentationGravity(const Scene& s, const State& st);
 // Freezes the strips of a settled packing: exactly N free disks remain between the walls.
 void buildWallsFromSediment(State& st, const Scene& s);
-// Walls from lattice strips, N free disks at initial_phi between them (lattice or random).
+// Bulk packing fraction of the steady flow at (J, mu_p), a rough fit to shearlab's own runs
+// (docs/physics.md): phi_c(mu_p) - 0.4 J^0.35. Only a starting point; the pre-shear finds the
+// real one.
+double estimatedFlowPhi(double J, double mu_p);
+// Packing fraction the direct preparation places the disks at: initial_phi, or when that is 0
+// a little looser than the estimated flow (a loose start compacts under p with forces ~ p; a
+// dense one must dilate against the drag, which at high J overloads the contacts).
+double directStartPhi(const Scene& s);
+// Walls from lattice strips, N free disks at directStartPhi between them (lattice or random).
 void placeDirect(State& st, const Scene& s, Rng& rng);
 // Mean heights, surfaces and drag of the walls, everything at rest.
 void finishWalls(State& st, const Scene& s);

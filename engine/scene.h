@@ -40,16 +40,22 @@ struct Scene {
   SizeDistribution size_distribution = SizeDistribution::Uniform;
   double d_min = 0.8, d_max = 1.2;                // uniform diameters (before normalisation)
   double size_ratio = 1.4, large_fraction = 0.5;  // bidisperse
-  double wall_thickness = 1.0;
+  double wall_thickness = 2.0;  // 1 D strips have holes free disks pass through
   double wall_drag = 1.0;  // eta_w = wall_drag * eta0 c_d * N_topwall
   double bulk_margin = 3.0;
 
   // Preparation
-  Preparation preparation = Preparation::Sediment;
-  InitialLayout initial_layout = InitialLayout::Lattice;
-  double initial_phi = 0.8;             // direct preparation only
+  Preparation preparation = Preparation::Direct;
+  InitialLayout initial_layout = InitialLayout::Random;
+  double initial_phi = 0.0;             // direct preparation only; 0: estimated flow phi
   double sediment_overlap = 0.05;       // gravity expressed as the bottom layer's overlap k_n h
   double prep_max_displacement = 0.05;  // cap per step while preparing, in D
+  // Start-up pre-shear: the first preshear_strain of shear, with the gap following the
+  // pressure affinely (see docs/physics.md); its samples never enter a steady window.
+  double preshear_strain = 2.0;
+  // Barostat response then: d ln H / d strain = preshear_rate (p_top - p) / p.
+  double preshear_rate = 0.25;
+  bool until_steady = false;   // stop as soon as the steady-state criterion is met
 
   // Numerics and sampling
   IntegratorKind integrator = IntegratorKind::OverdampedExplicit;

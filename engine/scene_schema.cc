@@ -47,6 +47,16 @@ FieldSpec choice(std::string name, Enum Scene::*m, const std::vector<std::string
   return f;
 }
 
+FieldSpec boolean(std::string name, bool Scene::*m, std::string description) {
+  FieldSpec f;
+  f.name = std::move(name);
+  f.type = FieldType::Boolean;
+  f.description = std::move(description);
+  f.getNumber = [m](const Scene& s) { return s.*m ? 1.0 : 0.0; };
+  f.setNumber = [m](Scene& s, double v) { s.*m = v != 0.0; };
+  return f;
+}
+
 FieldSpec text(std::string name, std::string Scene::*m, std::string description) {
   FieldSpec f;
   f.name = std::move(name);
@@ -76,7 +86,10 @@ std::vector<FieldSpec> makeFields() {
       number("J", &Scene::J, "-", "Imposed viscous number eta0 gamma_dot / p (= gamma_dot here).",
              0, 10, true),
       number("Delta", &Scene::Delta, "-", "Stiffness as relative deformation p / k_n.", 1e-6, 0.1),
-      number("strain", &Scene::strain, "-", "Total shear strain after preparation.", 0, 1e6, true),
+      number("strain", &Scene::strain, "-",
+             "Total shear strain after preparation (the most, with until_steady).", 0, 1e6, true),
+      boolean("until_steady", &Scene::until_steady,
+              "Stop as soon as the steady-state criterion is met (strain is then a maximum)."),
       number("dt_factor", &Scene::dt_factor, "-",
              "Time step in units of the contact time: dt = dt_factor eta0 c_d / k_n.", 0, 1.0,
              true),
@@ -98,17 +111,28 @@ std::vector<FieldSpec> makeFields() {
       number("bulk_margin", &Scene::bulk_margin, "D",
              "Bulk statistics use disks at least this far from the wall surfaces.", 0, 1e3),
       choice("preparation", &Scene::preparation, {"sediment", "direct"},
-             "sediment: settle under gravity onto a floor, then build walls (the study's "
-             "protocol); direct: place disks at initial_phi and relax the overlaps."),
+             "direct: place the disks between the walls at initial_phi and relax the overlaps "
+             "at fixed gap (steps independent of N); sediment: settle under gravity onto a "
+             "floor, then build walls (the study's protocol; cost grows like the gap squared)."),
       choice("initial_layout", &Scene::initial_layout, {"lattice", "random"},
              "Initial placement for direct preparation: jittered lattice or uniform random."),
       number("initial_phi", &Scene::initial_phi, "-",
-             "Packing fraction of the direct start (overlaps allowed).", 0.05, 0.95),
+             "Packing fraction of the direct start (overlaps allowed); 0: the flow's packing "
+             "fraction estimated from J and mu_p, slightly looser.",
+             0, 0.95),
       number("sediment_overlap", &Scene::sediment_overlap, "D",
              "Gravity during sedimentation, as the overlap it would cause at the bottom.", 1e-4,
              0.2),
       number("prep_max_displacement", &Scene::prep_max_displacement, "D",
              "Cap on any disk's displacement per step while preparing.", 1e-4, 0.5),
+      number("preshear_strain", &Scene::preshear_strain, "-",
+             "Start-up pre-shear: the first strain of shear during which the gap follows the "
+             "pressure affinely (a barostat), so the packing reaches its flowing density in "
+             "a strain or two; never part of a steady window. 0: none.",
+             0, 1e4),
+      number("preshear_rate", &Scene::preshear_rate, "-",
+             "Barostat of the pre-shear: d ln H / d strain = preshear_rate (p_top - p) / p.",
+             1e-3, 10, true),
       choice("integrator", &Scene::integrator, {"overdamped_explicit"}, "Time integration scheme."),
       choice("boundary", &Scene::boundary, {"walls"},
              "Boundary conditions: rough walls at imposed shear rate and pressure."),
@@ -154,6 +178,8 @@ std::string FieldSpec::rangeText() const {
              formatNumber(max) + "]";
     case FieldType::Text:
       return "a string";
+    case FieldType::Boolean:
+      return "true or false";
     case FieldType::Choice: {
       std::string s = "one of";
       for (size_t i = 0; i < choices.size(); ++i) s += (i ? ", \"" : " \"") + choices[i] + "\"";
@@ -165,6 +191,7 @@ std::string FieldSpec::rangeText() const {
 
 std::string FieldSpec::valueText(const Scene& s) const {
   if (type == FieldType::Integer || type == FieldType::Number) return formatNumber(getNumber(s));
+  if (type == FieldType::Boolean) return getNumber(s) != 0 ? "true" : "false";
   return "\"" + getText(s) + "\"";
 }
 

@@ -9,7 +9,7 @@
 
 namespace shearlab {
 
-enum class FieldType { Integer, Number, Text, Choice };
+enum class FieldType { Integer, Number, Text, Choice, Boolean };
 
 struct FieldSpec {
   std::string name;
@@ -20,7 +20,7 @@ struct FieldSpec {
   bool minExclusive = false;
   std::vector<std::string> choices;  // Choice
   bool affectsResults = true;        // part of the scene hash
-  std::function<double(const Scene&)> getNumber;
+  std::function<double(const Scene&)> getNumber;  // Boolean: 0 or 1
   std::function<void(Scene&, double)> setNumber;
   std::function<std::string(const Scene&)> getText;
   std::function<void(Scene&, const std::string&)> setText;

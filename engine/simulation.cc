@@ -53,9 +53,29 @@ Simulation::Simulation(const Scene& scene, int threads) : Simulation(scene, thre
     placeDirect(state_, scene_, rng);
     finishWalls(state_, scene_);
     walls_ = std::make_unique<RoughWalls>(kPressure);
+    holdGap_ = true;  // the pre-shear adjusts the gap; here only the overlaps relax
     phase_ = Phase::Relax;
   }
   rebuildNeighbors();
+}
+
+Simulation::Simulation(const Scene& scene, const State& from, int threads)
+    : Simulation(scene, threads, RestoreTag{}) {
+  if (from.nFree != scene_.N) {
+    std::ostringstream m;
+    m << "cannot warm-start: the run holds " << from.nFree << " free disks but the scene asks "
+      << "for N = " << scene_.N << "; set N to " << from.nFree;
+    throw std::invalid_argument(m.str());
+  }
+  state_.p = from.p;
+  state_.Lx = from.Lx;
+  state_.nFree = from.nFree;
+  state_.walls = from.walls;
+  finishWalls(state_, scene_);  // recentres the wall heights, everything at rest
+  walls_ = std::make_unique<RoughWalls>(kPressure);
+  law_ = ContactLaw{scene_.kn(), scene_.kt(), scene_.mu_p};
+  rebuildNeighbors();
+  startShear();
 }
 
 void Simulation::rebuildNeighbors() {
@@ -102,6 +122,7 @@ void Simulation::stepPreparation() {
   in.law = law_;
   in.sedimentation = phase_ == Phase::Sediment ? &sedimentation_ : nullptr;
   in.maxDisplacement = scene_.prep_max_displacement;
+  in.holdTopWall = holdGap_;
   in.previousValid = previousValid_;
   in.threads = threads_;
   last_ = integrator_.step(state_, neighbors_, walls_.get(), in);
@@ -167,7 +188,30 @@ void Simulation::startShear() {
   contactsLagged_ = contactsAtSample_ = ContactPower{};
   interval_ = IntervalSums{};
   lastSampleStep_ = 0;
+  holdGap_ = false;
+  // Whole sampling intervals, so that no sample mixes pre-shear and model dynamics.
+  const int64_t preshearSamples = std::llround(scene_.preshear_strain / scene_.sample_every);
+  preshearEndStep_ = std::min(endStep_, preshearSamples * stepsPerSample_);
   phase_ = Phase::Shear;
+  setTopWallDrag();
+}
+
+void Simulation::setTopWallDrag() {
+  // Pre-shear: eta_w = L_x p / (H gamma_dot preshear_rate), so that ln H relaxes at a rate per
+  // unit strain independent of J and N (the packing follows affinely, so only the wall's drag
+  // resists) and pressure noise moves H by ~0.5% at the default. Never lighter than
+  // 0.5 c_d L_x / H: the affine mode's stability needs eta_w >~ 0.1 z c_d L_x / (2 H).
+  const size_t topGrains = state_.p.countKind(Kind::TopWall);
+  const double H = state_.walls.gap(), Lx = state_.Lx;
+  if (inPreshear())
+    state_.walls.drag = std::max(kPressure * Lx / (H * scene_.gammaDot() * scene_.preshear_rate),
+                                 0.5 * kViscosity * kDragCoefficient * Lx / H);
+  else
+    state_.walls.drag = RoughWalls::topWallDrag(scene_.wall_drag, topGrains);
+}
+
+void Simulation::stopShear() {
+  if (phase_ == Phase::Shear) endStep_ = state_.step, phase_ = Phase::Done;
 }
 
 void Simulation::stepShear() {
@@ -179,6 +223,9 @@ void Simulation::stepShear() {
   in.law = law_;
   in.previousValid = previousValid_;
   in.threads = threads_;
+  const bool preshear = inPreshear();
+  in.affineDilation = preshear;
+  if (preshear) setTopWallDrag();  // follows H
   last_ = integrator_.step(state_, neighbors_, walls_.get(), in);
   previousValid_ = true;
   maxDisp2_ = last_.maxDisp2;
@@ -186,6 +233,7 @@ void Simulation::stepShear() {
   countLagged_ = true;
   interval_.add(last_);
   state_.strain += gd * in.dt;
+  if (preshear && !inPreshear()) setTopWallDrag();  // the model's own wall from here on
   if (state_.step >= endStep_) phase_ = Phase::Done;
 }
 
@@ -199,6 +247,7 @@ const Sample& Simulation::takeSample() {
   exact += lastStepContactPower();
   SampleInputs in{&state_,           &neighbors_, law_.kn,           law_.friction(),
                   scene_.gammaDot(), scene_.dt(), scene_.bulk_margin};
+  in.preshear = state_.step <= preshearEndStep_ && preshearEndStep_ > 0;
   samples_.push_back(measureSample(in, interval_, minus(exact, contactsAtSample_)));
   contactsAtSample_ = exact;
   interval_ = IntervalSums{};
@@ -303,9 +352,7 @@ void Simulation::changeParameters(const Scene& next) {
   }
   const double remaining = next.strain - state_.strain;
   scene_ = next;
-  if (walls_)
-    state_.walls.drag =
-        RoughWalls::topWallDrag(scene_.wall_drag, state_.p.countKind(Kind::TopWall));
+  if (walls_) setTopWallDrag();
   if (phase_ == Phase::Shear || phase_ == Phase::Done) {
     law_ = ContactLaw{scene_.kn(), scene_.kt(), scene_.mu_p};
     stepsPerSample_ = scene_.stepsPerSample();
@@ -379,6 +426,8 @@ void Simulation::save(BinaryWriter& o) const {
   o.put(lastSampleStep_);
   o.put(stepsPerSample_);
   o.put(endStep_);
+  o.put(preshearEndStep_);
+  o.put(static_cast<uint8_t>(holdGap_));
   o.put(samples_);
   o.put<uint64_t>(warnings_.size());
   for (const auto& w : warnings_) o.put(w);
@@ -424,6 +473,8 @@ void Simulation::load(BinaryReader& in) {
   in.get(lastSampleStep_);
   in.get(stepsPerSample_);
   in.get(endStep_);
+  in.get(preshearEndStep_);
+  holdGap_ = in.read<uint8_t>() != 0;
   in.get(samples_);
   const uint64_t nw = in.read<uint64_t>();
   if (nw > 1000) throw CheckpointError("corrupt checkpoint warnings");

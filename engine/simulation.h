@@ -26,6 +26,9 @@ int recommendedThreads(size_t grains, int available);
 class Simulation {
  public:
   explicit Simulation(const Scene& scene, int threads = 1);
+  // Warm start: the grains and walls of another run's state (same N), shearing at this
+  // scene's parameters from the start, pre-shear included; contacts start afresh.
+  Simulation(const Scene& scene, const State& from, int threads = 1);
   // A simulation saved by save(), for the same scene.
   static std::unique_ptr<Simulation> restore(const Scene& scene, BinaryReader& in, int threads);
 
@@ -50,6 +53,11 @@ class Simulation {
   int64_t shearSteps() const { return endStep_; }  // the shear ends after this step
   int64_t prepSteps() const { return prepSteps_; }
   double shearProgress() const;
+  // True while the start-up pre-shear runs (its samples are flagged and never steady).
+  bool inPreshear() const { return phase_ == Phase::Shear && state_.step < preshearEndStep_; }
+  int64_t preshearSteps() const { return preshearEndStep_; }
+  // until_steady: end the shear after the current step (a whole sampling interval).
+  void stopShear();
   const std::vector<std::string>& warnings() const { return warnings_; }
   std::string status() const;  // one line for progress output
 
@@ -80,6 +88,7 @@ class Simulation {
   void stepPreparation();
   void stepShear();
   void startShear();
+  void setTopWallDrag();
   void rebuildNeighbors();
   double maxFreeSpeed() const;
   double rmsFreeSpeed() const;
@@ -107,6 +116,8 @@ class Simulation {
   int64_t lastSampleStep_ = 0;
   int64_t stepsPerSample_ = 1;
   int64_t endStep_ = 0;
+  int64_t preshearEndStep_ = 0;  // the pre-shear covers the shear steps before this one
+  bool holdGap_ = false;         // relaxation of a direct start: the gap stays as placed
   std::vector<Sample> samples_;
   std::vector<std::string> warnings_;
 };

@@ -70,6 +70,9 @@ std::string checkValue(const FieldSpec& f, const json& v) {
       for (const auto& c : f.choices)
         if (c == v.get<std::string>()) return "";
       return expected + shown(v);
+    case FieldType::Boolean:
+      if (!v.is_boolean()) return expected + typeName(v);
+      return "";
     case FieldType::Text:
       if (!v.is_string()) return expected + typeName(v);
       // Logs and checkpoints store it as JSON, which cannot hold broken UTF-8.
@@ -82,6 +85,8 @@ std::string checkValue(const FieldSpec& f, const json& v) {
 void setValue(const FieldSpec& f, Scene& s, const json& v) {
   if (f.type == FieldType::Integer || f.type == FieldType::Number)
     f.setNumber(s, v.get<double>());
+  else if (f.type == FieldType::Boolean)
+    f.setNumber(s, v.get<bool>() ? 1.0 : 0.0);
   else
     f.setText(s, v.get<std::string>());
 }
@@ -213,6 +218,8 @@ json sceneToJson(const Scene& s) {
       j[f.name] = static_cast<int64_t>(f.getNumber(s));
     else if (f.type == FieldType::Number)
       j[f.name] = f.getNumber(s);
+    else if (f.type == FieldType::Boolean)
+      j[f.name] = f.getNumber(s) != 0;
     else
       j[f.name] = f.getText(s);
   }
@@ -223,7 +230,8 @@ std::string sceneHash(const Scene& s) {
   json j = json::object();
   for (const auto& f : sceneFields()) {
     if (!f.affectsResults) continue;
-    if (f.type == FieldType::Integer || f.type == FieldType::Number)
+    if (f.type == FieldType::Integer || f.type == FieldType::Number ||
+        f.type == FieldType::Boolean)
       j[f.name] = f.getNumber(s);
     else
       j[f.name] = f.getText(s);
