@@ -12,7 +12,7 @@ add_library(shearlab_engine STATIC
   scene_schema.cc
   simulation.cc
   state.cc
-  steady_state.cc
+  analysis/steady_state.cc
 )
 target_include_directories(shearlab_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shearlab_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)

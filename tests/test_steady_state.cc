@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "engine/rng.h"
-#include "engine/steady_state.h"
+#include "engine/analysis/steady_state.h"
 
 namespace shearlab {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "engine/steady_state.h"
+#include "engine/analysis/steady_state.h"
 #include "test_support.h"
 
 namespace shearlab {

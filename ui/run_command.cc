@@ -25,7 +25,7 @@
 #include "engine/io/xyz.h"
 #include "engine/prepare.h"
 #include "engine/simulation.h"
-#include "engine/steady_state.h"
+#include "engine/analysis/steady_state.h"
 #include "engine/version.h"
 #include "progress.h"
 #include "render/headless.h"

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "../scene.h"
-#include "../steady_state.h"
+#include "../analysis/steady_state.h"
 
 namespace shearlab {
 

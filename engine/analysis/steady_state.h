@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "observables.h"
+#include "../observables.h"
 
 namespace shearlab {
 
