@@ -1,5 +1,7 @@
 # shearlab_engine: the physics, no GL, no JSON; Eigen and OpenMP only.
 add_library(shearlab_engine STATIC
+  analysis/steady_report.cc
+  analysis/steady_state.cc
   boundaries.cc
   checkpoint.cc
   contacts.cc
@@ -12,7 +14,6 @@ add_library(shearlab_engine STATIC
   scene_schema.cc
   simulation.cc
   state.cc
-  analysis/steady_state.cc
 )
 target_include_directories(shearlab_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shearlab_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)

@@ -409,16 +409,13 @@ int Run::finish() {
     std::printf("  %-16s %12.5g +- %.2g\n", name, it->second.mean, it->second.error);
   };
   std::printf("shearlab: %s finished: %s\n", scene_.name.c_str(), opt_.out.c_str());
-  std::printf("  steady state %s from strain %.3g (%zu samples, %zu blocks)\n",
-              steady.reached ? "reached" : "NOT reached (second half used)", steady.startStrain,
-              steady.samples, steady.blocks);
+  for (const auto& line : steadyStateReport(steady)) std::printf("  %s\n", line.c_str());
   for (const char* name : {"mu", "phi", "J", "L", "L_T", "L_R", "chi", "z"}) show(name);
   std::printf("  %-16s %12.3g\n", "energy_residual", steady.energyResidual);
   std::printf("  %-16s %12.3g  (%.1f s on %d thread%s)\n", "particle-steps/s",
               cost.particleStepsPerSecond(), cost.wallSeconds, cost.threads,
               cost.threads == 1 ? "" : "s");
   for (const auto& w : sim_->warnings()) std::printf("  warning: %s\n", w.c_str());
-  for (const auto& w : steady.driftWarnings) std::printf("  warning: %s\n", w.c_str());
   return kExitOk;
 }
 

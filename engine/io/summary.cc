@@ -40,7 +40,7 @@ json summaryJson(const Scene& scene, const SteadyState& steady, const RunCost& c
   j["energy_residual"] = number(steady.energyResidual);
   json drift = json::object();
   for (const auto& [name, e] : steady.drift)
-    drift[name] = {{"per_strain", number(e.mean)}, {"error", number(e.error)}};
+    drift[name] = {{"per_strain", number(e.perStrain)}, {"error", number(e.error)}};
   j["steady_state"]["drift"] = drift;
   j["particle_steps_per_s"] = cost.particleStepsPerSecond();
   j["cost"] = {{"wall_seconds", cost.wallSeconds},
@@ -50,9 +50,7 @@ json summaryJson(const Scene& scene, const SteadyState& steady, const RunCost& c
                {"particle_steps", cost.particleSteps()},
                {"particle_steps_per_s", cost.particleStepsPerSecond()},
                {"threads", cost.threads}};
-  std::vector<std::string> all = warnings;
-  all.insert(all.end(), steady.driftWarnings.begin(), steady.driftWarnings.end());
-  j["warnings"] = all;
+  j["warnings"] = warnings;
   return j;
 }
 
