@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "engine/analysis/steady_state.h"
+#include "engine/io/summary.h"
 #include "engine/rng.h"
 #include "sanitizer_build.h"
 
@@ -352,6 +353,71 @@ TEST(SteadyState, AnalysisIsCheapEnoughForTheRunLoop) {
     best = std::min(best, std::chrono::duration<double>(t1 - t0).count());
   }
   EXPECT_LT(best, 0.010) << "seconds for 5,000 samples";
+}
+
+TEST(Summary, SteadyStateSaysWhyAWindowIsNotAStatePoint) {
+  auto s = noisyState(
+      20, [](double t) { return 0.80 + 0.002 * t; }, 20);
+  for (auto& x : s) x.p_bottom = x.p + 0.3;
+  Scene scene;
+  scene.name = "synthetic";
+  const SteadyState st = analyseSteadyState(s, 2.0, 1.0);
+  const nlohmann::json j = summaryJson(scene, st, RunCost{}, {});
+  const auto& ss = j.at("steady_state");
+  EXPECT_FALSE(ss.at("reached").get<bool>());
+  for (const char* key : {"start_strain", "end_strain", "samples", "blocks", "block_strain"})
+    EXPECT_TRUE(ss.at(key).is_number()) << key;
+  ASSERT_TRUE(ss.at("reasons").is_array());
+  EXPECT_GE(ss.at("reasons").size(), 2u);
+  EXPECT_TRUE(ss.at("more_strain_estimate").is_number());
+  EXPECT_TRUE(ss.at("more_strain_quantity").is_string());
+  for (const char* q : {"H", "phi", "mu", "p_bottom"})
+    for (const char* key : {"per_strain", "error", "change_over_window", "significant"})
+      EXPECT_TRUE(ss.at("drift").at(q).contains(key)) << q << " " << key;
+  EXPECT_TRUE(ss.at("drift").at("phi").at("significant").get<bool>());
+  const auto& fb = ss.at("force_balance");
+  for (const char* key : {"p_top", "p_bottom", "difference", "error", "sigma_top", "sigma_bottom"})
+    EXPECT_TRUE(fb.at(key).is_number()) << key;
+  EXPECT_FALSE(fb.at("pressure_balanced").get<bool>());
+  EXPECT_NE(ss.at("note").get<std::string>().find("2 sigma_slope"), std::string::npos);
+  for (const char* key : {"mu", "mu_bottom", "J", "Dt_visc", "Dt_slid", "Dt_roll", "Dt_cont",
+                          "cont_visc_ratio", "phi", "H"}) {
+    ASSERT_TRUE(j.contains(key)) << key;
+    EXPECT_TRUE(j.at(key).contains("mean") && j.at(key).contains("error")) << key;
+  }
+  EXPECT_FALSE(j.contains("preshear"));
+  EXPECT_NEAR(j.at("mu").at("mean").get<double>(), st.values.at("mu").mean, 0.0);
+}
+
+TEST(Summary, SteadyStateOfAStatePointHasNoReasonsAndNoEstimate) {
+  const auto s = noisyState(
+      20, [](double) { return 0.80; }, 12);
+  const SteadyState st = analyseSteadyState(s, 2.0, 1.0);
+  ASSERT_TRUE(st.reached);
+  const nlohmann::json ss = steadyStateJson(st);
+  EXPECT_TRUE(ss.at("reached").get<bool>());
+  EXPECT_TRUE(ss.at("reasons").empty());
+  EXPECT_TRUE(ss.at("more_strain_estimate").is_null());
+  EXPECT_TRUE(ss.at("force_balance").at("pressure_balanced").get<bool>());
+}
+
+TEST(Summary, ReportLinesSayWhatFailedAndHowMuchMore) {
+  auto s = noisyState(
+      20, [](double t) { return 0.80 + 0.002 * t; }, 20);
+  const auto lines = steadyStateReport(analyseSteadyState(s, 2.0, 1.0));
+  ASSERT_FALSE(lines.empty());
+  EXPECT_NE(lines.front().find("NOT reached"), std::string::npos) << joined(lines);
+  EXPECT_TRUE(anyContains(lines, "not steady: phi drifts by")) << joined(lines);
+  EXPECT_TRUE(anyContains(lines, "phi 0.02")) << joined(lines);  // the drift line
+  EXPECT_TRUE(anyContains(lines, "force balance: p bottom")) << joined(lines);
+  EXPECT_TRUE(anyContains(lines, "more strain needed (phi")) << joined(lines);
+
+  const auto ok = steadyStateReport(analyseSteadyState(noisyState(
+                                                           20, [](double) { return 0.8; }, 12),
+                                                       2.0, 1.0));
+  EXPECT_NE(ok.front().find("steady state reached: strain"), std::string::npos) << joined(ok);
+  EXPECT_FALSE(anyContains(ok, "more strain")) << joined(ok);
+  EXPECT_TRUE(anyContains(ok, ": balanced")) << joined(ok);
 }
 
 }  // namespace

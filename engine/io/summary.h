@@ -1,12 +1,13 @@
-// summary.json: steady-state means with error bars under the observable names of the log,
-// each as {"mean": ..., "error": ...}, the energy-balance residual and the run's cost.
+// summary.json: steady-state means with error bars under the observable names of the log (plus
+// mu_bottom), each as {"mean": ..., "error": ...}, the steady-state verdict, the energy-balance
+// residual and the run's cost.
 #pragma once
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
-#include "../scene.h"
 #include "../analysis/steady_state.h"
+#include "../scene.h"
 
 namespace shearlab {
 
@@ -20,6 +21,10 @@ struct RunCost {
     return wallSeconds > 0 ? particleSteps() / wallSeconds : 0;
   }
 };
+
+// The "steady_state" object: the window, the verdict with its reasons, drifts, force balance,
+// the estimate of further strain and a note stating the criterion.
+nlohmann::json steadyStateJson(const SteadyState& steady);
 
 nlohmann::json summaryJson(const Scene& scene, const SteadyState& steady, const RunCost& cost,
                            const std::vector<std::string>& warnings);
