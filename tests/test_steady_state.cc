@@ -337,8 +337,8 @@ TEST(SteadyState, MoreStrainEstimateOfAnExponentialRelaxation) {
 }
 
 TEST(SteadyState, AnalysisIsCheapEnoughForTheRunLoop) {
-#ifdef SHEARLAB_UNDER_ASAN
-  GTEST_SKIP() << "timing is meaningless under AddressSanitizer";
+#if defined(SHEARLAB_UNDER_ASAN) || !defined(NDEBUG)
+  GTEST_SKIP() << "timing is meaningful only in an optimised build";
 #endif
   // Worst case: a drifting run of 5,000 samples, so that every candidate start is examined.
   const auto s = noisyState(

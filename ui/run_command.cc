@@ -17,6 +17,7 @@
 #include <optional>
 #include <sstream>
 
+#include "engine/analysis/steady_state.h"
 #include "engine/checkpoint.h"
 #include "engine/guards.h"
 #include "engine/io/observable_log.h"
@@ -25,7 +26,6 @@
 #include "engine/io/xyz.h"
 #include "engine/prepare.h"
 #include "engine/simulation.h"
-#include "engine/analysis/steady_state.h"
 #include "engine/version.h"
 #include "progress.h"
 #include "render/headless.h"
