@@ -1,5 +1,7 @@
 # shearlab_engine: the physics, no GL, no JSON; Eigen and OpenMP only.
 add_library(shearlab_engine STATIC
+  analysis/steady_report.cc
+  analysis/steady_state.cc
   boundaries.cc
   checkpoint.cc
   contacts.cc
@@ -13,7 +15,6 @@ add_library(shearlab_engine STATIC
   simulation.cc
   state.cc
   wall_strips.cc
-  steady_state.cc
 )
 target_include_directories(shearlab_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shearlab_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
