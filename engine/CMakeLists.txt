@@ -1,5 +1,6 @@
 # shearlab_engine: the physics, no GL, no JSON; Eigen and OpenMP only.
 add_library(shearlab_engine STATIC
+  analysis/gap_profiles.cc
   boundaries.cc
   checkpoint.cc
   contacts.cc
