@@ -200,6 +200,7 @@ const Sample& Simulation::takeSample() {
   SampleInputs in{&state_,           &neighbors_, law_.kn,           law_.friction(),
                   scene_.gammaDot(), scene_.dt(), scene_.bulk_margin};
   samples_.push_back(measureSample(in, interval_, minus(exact, contactsAtSample_)));
+  profiles_.append(state_.strain, measureGapProfile(in, law_.kt));
   contactsAtSample_ = exact;
   interval_ = IntervalSums{};
   lastSampleStep_ = state_.step;
@@ -382,6 +383,7 @@ void Simulation::save(BinaryWriter& o) const {
   o.put(samples_);
   o.put<uint64_t>(warnings_.size());
   for (const auto& w : warnings_) o.put(w);
+  profiles_.save(o);
 }
 
 void Simulation::load(BinaryReader& in) {
@@ -429,6 +431,7 @@ void Simulation::load(BinaryReader& in) {
   if (nw > 1000) throw CheckpointError("corrupt checkpoint warnings");
   warnings_.resize(nw);
   for (auto& w : warnings_) in.get(w);
+  if (!in.atEnd()) profiles_.load(in);  // state written before the profiles has none
   if (!in.atEnd()) throw CheckpointError("checkpoint has trailing data");
 
   // Cross-checks: indices must stay inside the arrays they address.

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/gap_profiles.h"
 #include "binary_io.h"
 #include "boundaries.h"
 #include "contacts.h"
@@ -37,6 +38,7 @@ class Simulation {
   bool sampleDue() const;
   const Sample& takeSample();
   const std::vector<Sample>& samples() const { return samples_; }
+  const GapProfileSeries& profiles() const { return profiles_; }  // one per sample
 
   const Scene& scene() const { return scene_; }
   const State& state() const { return state_; }
@@ -108,6 +110,7 @@ class Simulation {
   int64_t stepsPerSample_ = 1;
   int64_t endStep_ = 0;
   std::vector<Sample> samples_;
+  GapProfileSeries profiles_;
   std::vector<std::string> warnings_;
 };
 
