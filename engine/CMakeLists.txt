@@ -23,6 +23,7 @@ target_compile_definitions(shearlab_engine PUBLIC SHEARLAB_VERSION="${PROJECT_VE
 add_library(shearlab_io STATIC
   io/observable_log.cc
   io/preset.cc
+  io/profiles_json.cc
   io/summary.cc
   io/xyz.cc
 )

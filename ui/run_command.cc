@@ -21,6 +21,7 @@
 #include "engine/guards.h"
 #include "engine/io/observable_log.h"
 #include "engine/io/preset.h"
+#include "engine/io/profiles_json.h"
 #include "engine/io/summary.h"
 #include "engine/io/xyz.h"
 #include "engine/prepare.h"
@@ -313,6 +314,7 @@ void Run::startNew() {
   std::error_code ec;
   fs::remove(path("checkpoint.bin"), ec);
   fs::remove(path("summary.json"), ec);
+  fs::remove(path("profiles.json"), ec);
   sim_ = std::make_unique<Simulation>(scene_, std::max(1, opt_.threads));
   log_.emplace(ObservableLog::create(path("observables.jsonl"), headerJson(scene_, *sim_)));
 }
@@ -398,6 +400,8 @@ int Run::finish() {
   cost.threads = sim_->threads();
   const json summary = summaryJson(scene_, steady, cost, sim_->warnings());
   writeFileAtomically(path("summary.json"), summary.dump(2) + "\n");
+  const json profiles = profilesJson(sim_->profiles(), steady.startStrain, steady.endStrain);
+  writeFileAtomically(path("profiles.json"), profiles.dump(2) + "\n");
   const auto snapshot = sim_->snapshot();
   writeExtendedXyz(path("final.xyz"), *snapshot);
   writeContacts(path("final.contacts"), *snapshot);
