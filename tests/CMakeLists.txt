@@ -8,6 +8,7 @@ add_executable(shearlab_tests
   test_energy.cc
   test_faults.cc
   test_fuzz.cc
+  test_gap_profiles.cc
   test_guards.cc
   test_hard_cases.cc
   test_neighbors.cc
