@@ -1,5 +1,6 @@
 # shearlab_engine: the physics, no GL, no JSON; Eigen and OpenMP only.
 add_library(shearlab_engine STATIC
+  analysis/gap_profiles.cc
   analysis/steady_report.cc
   analysis/steady_state.cc
   boundaries.cc
@@ -24,6 +25,7 @@ target_compile_definitions(shearlab_engine PUBLIC SHEARLAB_VERSION="${PROJECT_VE
 add_library(shearlab_io STATIC
   io/observable_log.cc
   io/preset.cc
+  io/profiles_json.cc
   io/summary.cc
   io/xyz.cc
 )

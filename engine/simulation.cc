@@ -249,6 +249,7 @@ const Sample& Simulation::takeSample() {
                   scene_.gammaDot(), scene_.dt(), scene_.bulk_margin};
   in.preshear = state_.step <= preshearEndStep_ && preshearEndStep_ > 0;
   samples_.push_back(measureSample(in, interval_, minus(exact, contactsAtSample_)));
+  profiles_.append(state_.strain, measureGapProfile(in, law_.kt));
   contactsAtSample_ = exact;
   interval_ = IntervalSums{};
   lastSampleStep_ = state_.step;
@@ -431,6 +432,7 @@ void Simulation::save(BinaryWriter& o) const {
   o.put(samples_);
   o.put<uint64_t>(warnings_.size());
   for (const auto& w : warnings_) o.put(w);
+  profiles_.save(o);
 }
 
 void Simulation::load(BinaryReader& in) {
@@ -480,6 +482,7 @@ void Simulation::load(BinaryReader& in) {
   if (nw > 1000) throw CheckpointError("corrupt checkpoint warnings");
   warnings_.resize(nw);
   for (auto& w : warnings_) in.get(w);
+  if (!in.atEnd()) profiles_.load(in);  // state written before the profiles has none
   if (!in.atEnd()) throw CheckpointError("checkpoint has trailing data");
 
   // Cross-checks: indices must stay inside the arrays they address.

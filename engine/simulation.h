@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/gap_profiles.h"
 #include "binary_io.h"
 #include "boundaries.h"
 #include "contacts.h"
@@ -40,6 +41,7 @@ class Simulation {
   bool sampleDue() const;
   const Sample& takeSample();
   const std::vector<Sample>& samples() const { return samples_; }
+  const GapProfileSeries& profiles() const { return profiles_; }  // one per sample
 
   const Scene& scene() const { return scene_; }
   const State& state() const { return state_; }
@@ -119,6 +121,7 @@ class Simulation {
   int64_t preshearEndStep_ = 0;  // the pre-shear covers the shear steps before this one
   bool holdGap_ = false;         // relaxation of a direct start: the gap stays as placed
   std::vector<Sample> samples_;
+  GapProfileSeries profiles_;
   std::vector<std::string> warnings_;
 };
 

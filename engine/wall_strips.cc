@@ -12,7 +12,12 @@
 namespace shearlab {
 
 std::vector<StripGrain> sedimentedStrip(const Scene& scene, double Lx, Rng& rng) {
-  const size_t count = grainsPerWall(scene, Lx);
+  // A layer 1.5 D thicker than the strip, cut at the strip's thickness: the cut through the
+  // packing leaves grains standing up to a radius proud, as rough as the study's walls cut
+  // from a sediment; a settled free surface is smoother and lets the first layer slip.
+  Scene thicker = scene;
+  thicker.wall_thickness = scene.wall_thickness + 1.5;
+  const size_t count = grainsPerWall(thicker, Lx);
   const auto d = drawDiameters(scene, count, rng);
   // A loose random layer two strips high, one height per stratum so that it settles evenly.
   State st;
@@ -49,9 +54,12 @@ std::vector<StripGrain> sedimentedStrip(const Scene& scene, double Lx, Rng& rng)
     for (size_t i = 0; i < count; ++i) v2 += st.p.vx[i] * st.p.vx[i] + st.p.vy[i] * st.p.vy[i];
     if (std::sqrt(v2 / count) < 0.01 * settleSpeed) break;
   }
-  std::vector<StripGrain> out(count);
+  double lowest = INFINITY;
+  for (size_t i = 0; i < count; ++i) lowest = std::min(lowest, st.p.y[i]);
+  std::vector<StripGrain> out;
   for (size_t i = 0; i < count; ++i)
-    out[i] = {st.p.x[i] - Lx * std::floor(st.p.x[i] / Lx), st.p.y[i], st.p.R[i]};
+    if (st.p.y[i] < lowest + scene.wall_thickness)
+      out.push_back({st.p.x[i] - Lx * std::floor(st.p.x[i] / Lx), st.p.y[i], st.p.R[i]});
   return out;
 }
 

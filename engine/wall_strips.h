@@ -15,7 +15,8 @@ struct StripGrain {
   double x, y, R;  // y above the floor; the strip's rough side is its top
 };
 
-// About grainsPerWall(scene, Lx) grains, settled; heights from 0 (the floor) upward.
+// The grains of a settled layer whose centres lie within wall_thickness of the lowest one;
+// heights from the floor at 0 upward, the rough cut on top.
 std::vector<StripGrain> sedimentedStrip(const Scene& scene, double Lx, Rng& rng);
 
 }  // namespace shearlab
