@@ -138,8 +138,14 @@ std::optional<std::string> runawayOrEscape(const Simulation& sim) {
     if (p.y[i] > topOuter || p.y[i] < bottomOuter) {
       m << "disk " << p.id[i] << " escaped through a wall (y = " << p.y[i]
         << ", beyond the wall's outermost grain at " << (p.y[i] > topOuter ? topOuter : bottomOuter)
-        << "; walls at " << w.yBottom << " and " << w.yTop
-        << "): a thicker wall_thickness closes the holes" << where(sim);
+        << "; walls at " << w.yBottom << " and " << w.yTop << ")" << where(sim);
+      // A chattering step throws disks through any wall; otherwise the wall has holes.
+      const StabilityEstimate st = explicitStability(sim);
+      if (st.dtLambda > 2)
+        m << ": the explicit step is unstable (dt lambda_max = " << st.dtLambda
+          << " > 2): lower dt_factor";
+      else
+        m << ": a thicker wall_thickness closes the holes";
       return m.str();
     }
   }

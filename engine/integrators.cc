@@ -102,7 +102,11 @@ StepRecord OverdampedExplicit::step(State& s, NeighborList& nl, Boundary* bounda
     flow.origin = boundary->affineOrigin(s);
     rec.walls = boundary->imposeVelocities(s, in.gammaDot);
     if (in.holdTopWall) s.walls.topVy = 0;
-    if (in.affineDilation) flow.dilation = s.walls.topVy / s.walls.gap();
+    if (in.affineDilation) {
+      const double meanLoad = 0.5 * (rec.walls.topY - rec.walls.bottomY);
+      s.walls.topVy = (meanLoad - in.pressure * s.Lx) / s.walls.drag;
+      flow.dilation = s.walls.topVy / s.walls.gap();
+    }
     if (in.maxDisplacement > 0) {  // preparation: the wall obeys the same cap
       double& vy = s.walls.topVy;
       if (std::abs(vy) * in.dt > in.maxDisplacement)

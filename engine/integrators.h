@@ -26,8 +26,10 @@ struct StepInputs {
   bool previousValid = false;                    // stored velocities belong to the last step
   bool holdTopWall = false;                      // the gap stays fixed (overlap relaxation)
   // Pre-shear barostat: the affine flow follows the top wall's motion, V^a_y = (y - y_b)
-  // dH/dt / H, so the packing dilates or compacts as a whole against the wall's drag alone.
+  // dH/dt / H, so the packing dilates or compacts as a whole against the wall's drag alone,
+  // and the wall answers the mean of both walls' pressures (the bulk's, not the top layer's).
   bool affineDilation = false;
+  double pressure = 0;  // imposed p, for the pre-shear barostat
   int threads = 1;
 };
 

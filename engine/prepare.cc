@@ -217,12 +217,12 @@ void buildWallsFromSediment(State& st, const Scene& s) {
 
 double estimatedFlowPhi(double J, double mu_p) {
   const double phiC = 0.84 - 0.04 * mu_p / (mu_p + 0.3);
-  return phiC - 0.4 * std::pow(J, 0.35);
+  return phiC - 0.86 * std::pow(J, 0.54);
 }
 
 double directStartPhi(const Scene& s) {
   if (s.initial_phi > 0) return s.initial_phi;
-  return std::clamp(estimatedFlowPhi(s.J, s.mu_p) - 0.02, 0.45, 0.8);
+  return std::clamp(estimatedFlowPhi(s.J, s.mu_p) - 0.01, 0.45, 0.8);
 }
 
 void placeDirect(State& st, const Scene& s, Rng& rng) {

@@ -189,8 +189,10 @@ void Simulation::startShear() {
   interval_ = IntervalSums{};
   lastSampleStep_ = 0;
   holdGap_ = false;
-  // Whole sampling intervals, so that no sample mixes pre-shear and model dynamics.
-  const int64_t preshearSamples = std::llround(scene_.preshear_strain / scene_.sample_every);
+  // Whole sampling intervals, so that no sample mixes pre-shear and model dynamics; at most
+  // half of the run, so that a short run still measures the model.
+  const double preshear = std::min(scene_.preshear_strain, 0.5 * scene_.strain);
+  const int64_t preshearSamples = std::llround(preshear / scene_.sample_every);
   preshearEndStep_ = std::min(endStep_, preshearSamples * stepsPerSample_);
   phase_ = Phase::Shear;
   setTopWallDrag();
@@ -201,13 +203,17 @@ void Simulation::setTopWallDrag() {
   // unit strain independent of J and N (the packing follows affinely, so only the wall's drag
   // resists) and pressure noise moves H by ~0.5% at the default. Never lighter than
   // 0.5 c_d L_x / H: the affine mode's stability needs eta_w >~ 0.1 z c_d L_x / (2 H).
+  // At small J the model's own wall is the lighter one (a rate per strain is slow in time):
+  // the pre-shear wall is never heavier than it.
   const size_t topGrains = state_.p.countKind(Kind::TopWall);
   const double H = state_.walls.gap(), Lx = state_.Lx;
+  const double modelDrag = RoughWalls::topWallDrag(scene_.wall_drag, topGrains);
   if (inPreshear())
-    state_.walls.drag = std::max(kPressure * Lx / (H * scene_.gammaDot() * scene_.preshear_rate),
-                                 0.5 * kViscosity * kDragCoefficient * Lx / H);
+    state_.walls.drag = std::min(
+        modelDrag, std::max(kPressure * Lx / (H * scene_.gammaDot() * scene_.preshear_rate),
+                            0.5 * kViscosity * kDragCoefficient * Lx / H));
   else
-    state_.walls.drag = RoughWalls::topWallDrag(scene_.wall_drag, topGrains);
+    state_.walls.drag = modelDrag;
 }
 
 void Simulation::stopShear() {
@@ -225,6 +231,7 @@ void Simulation::stepShear() {
   in.threads = threads_;
   const bool preshear = inPreshear();
   in.affineDilation = preshear;
+  in.pressure = kPressure;
   if (preshear) setTopWallDrag();  // follows H
   last_ = integrator_.step(state_, neighbors_, walls_.get(), in);
   previousValid_ = true;

@@ -188,6 +188,7 @@ TEST(Drag, IsolatedDiskInTheAffineFlowFeelsNoForce) {
   // A lone free disk between walls far away moves with the affine flow and spins with the
   // fluid: zero drag force and torque, so its velocity is exactly V^a and omega^a.
   Scene sc = testing::quickScene(150, 0.5, 0.1);
+  sc.preshear_strain = 0;  // the model's drag, not the pre-shear barostat's dilating flow
   Simulation sim(sc);
   sim.finishPreparation();
   sim.advance(50);

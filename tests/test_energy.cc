@@ -124,7 +124,9 @@ TEST(EnergyBalance, TimeAveragedBalanceClosesWithinTwoPercent) {
   Scene sc = testing::quickScene(250, 0.5, 0.02, 10.0);
   Simulation sim(sc);
   sim.finishPreparation();
-  sim.advance(std::llround(1.0 / (sc.gammaDot() * sc.dt())));  // past the start-up
+  // Past the start-up and its pre-shear (2 strains), where the model's own wall holds p.
+  sim.advance(std::llround(3.0 / (sc.gammaDot() * sc.dt())));
+  ASSERT_FALSE(sim.inPreshear());
   BinaryWriter saved;
   sim.save(saved);
   const Window w = measure(sc, saved.bytes(), 3.0);
@@ -137,7 +139,8 @@ TEST(EnergyBalance, SystematicResidualShrinksWithTheTimeStep) {
   Scene sc = testing::quickScene(250, 0.5, 0.02, 10.0);
   Simulation sim(sc);
   sim.finishPreparation();
-  sim.advance(std::llround(1.0 / (sc.gammaDot() * sc.dt())));
+  sim.advance(std::llround(3.0 / (sc.gammaDot() * sc.dt())));
+  ASSERT_FALSE(sim.inPreshear());
   BinaryWriter saved;
   sim.save(saved);
   Scene coarse = sc, fine = sc;

@@ -248,6 +248,8 @@ TEST(Fuzz, PresetParserChecksEveryFieldValue) {
         if (f->type == FieldType::Number || f->type == FieldType::Integer)
           EXPECT_EQ(static_cast<long double>(f->getNumber(s)), exactly(v))
               << f->name << " in " << input;
+        else if (f->type == FieldType::Boolean)
+          EXPECT_EQ(f->getNumber(s) != 0, v.get<bool>()) << f->name << " in " << input;
         else
           EXPECT_EQ(f->getText(s), v.get<std::string>()) << f->name << " in " << input;
       }

@@ -144,7 +144,8 @@ TEST(ProfileRun, StressProfileCarriesTheWallStressesAndTheFlowIsSheared) {
   while (!sim.done()) {
     sim.step();
     if (!sim.sampleDue()) continue;
-    sim.takeSample();
+    // The pre-shear's drag is relative to a dilating flow the profile does not subtract.
+    if (sim.takeSample().preshear != 0) continue;
     const State& s = sim.state();
     const GapProfile& g = sim.profiles().profiles().back();
     const WallForces& wall = sim.lastStep().walls;

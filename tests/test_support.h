@@ -54,8 +54,7 @@ inline Scene quickScene(int64_t N = 150, double mu = 0.5, double J = 0.05, doubl
   s.J = J;
   s.strain = strain;
   s.seed = 3;
-  s.preparation = Preparation::Direct;
-  s.initial_phi = 0.78;
+  s.preparation = Preparation::Direct;  // the default start: the estimated flow phi
   s.sample_every = 0.05;
   s.transient_block = 0.5;
   s.error_block = 0.25;

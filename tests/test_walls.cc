@@ -13,8 +13,9 @@ namespace {
 TEST(Walls, TopWallHoldsTheImposedPressure) {
   // Once the start-up dilation is over, the grains push the top wall with the imposed p.
   // (During dilation the wall's drag adds eta_w dH/dt / L_x, see the next test.) At large J
-  // the dilation is slow (the grains' drag resists it), so this runs at J = 0.01.
-  Scene sc = testing::quickScene(200, 0.5, 0.01, 6.0);
+  // the dilation is slow (the grains' drag resists it), so this runs at J = 0.01. 200 disks'
+  // wall pressures scatter by +-25% over 2-strain blocks: the second half spans 6 strains.
+  Scene sc = testing::quickScene(200, 0.5, 0.01, 12.0);
   Simulation sim(sc);
   while (!sim.done()) sim.advance(10000);
   const auto& samples = sim.samples();
@@ -29,6 +30,7 @@ TEST(Walls, TopWallHoldsTheImposedPressure) {
 
 TEST(Walls, WallForceObeysTheWallEquationOfMotion) {
   Scene sc = testing::quickScene(200, 0.5, 0.05, 1.0);
+  sc.preshear_strain = 0;  // the model's wall; the pre-shear barostat has its own equation
   Simulation sim(sc);
   sim.finishPreparation();
   sim.advance(500);

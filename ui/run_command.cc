@@ -44,7 +44,7 @@ struct BadInput : std::runtime_error {
 };
 
 struct RunOptions {
-  std::string preset, out, resume;
+  std::string preset, out, resume, from;
   std::vector<std::string> sets;
   int threads = 0;
   bool force = false, quiet = false;
@@ -57,7 +57,7 @@ struct RunOptions {
 const char kUsage[] =
     "usage: shearlab run PRESET [--out DIR] [--set key=value]... [--threads N] [--force] "
     "[--quiet]\n"
-    "                           [--frames [--frames-every STRAIN] [--size WxH] [--color MODE]]\n"
+    "                           [--from RUN_DIR] [--frames [--frames-every STRAIN] [--size WxH] [--color MODE]]\n"
     "       shearlab run --resume DIR [--threads N] [--force]";
 
 RunOptions parseOptions(const std::vector<std::string>& args) {
@@ -74,6 +74,8 @@ RunOptions parseOptions(const std::vector<std::string>& args) {
       o.sets.push_back(value());
     else if (a == "--resume")
       o.resume = value();
+    else if (a == "--from")
+      o.from = value();
     else if (a == "--force")
       o.force = true;
     else if (a == "--quiet")
@@ -118,6 +120,8 @@ RunOptions parseOptions(const std::vector<std::string>& args) {
                                     : std::string("give either PRESET or --resume DIR\n") + kUsage);
   if (!o.resume.empty() && !o.sets.empty())
     throw BadInput("--set cannot change the scene of a run being resumed");
+  if (!o.resume.empty() && !o.from.empty())
+    throw BadInput("--from starts a new run from another run's state; a resumed run has its own");
   if (o.frameOptionsGiven && !o.frames)
     throw BadInput("--frames-every, --size and --color need --frames");
   if (o.frames) {
@@ -190,7 +194,7 @@ void prepareOutputFolder(const std::string& dir, bool resuming, bool force) {
                    dir + ", overwrite it with --force, or choose another --out");
 }
 
-json headerJson(const Scene& scene, const Simulation& sim) {
+json headerJson(const Scene& scene, const Simulation& sim, const json& startedFrom) {
   json h;
   h["shearlab_log"] = 1;
   h["version"] = kVersion;
@@ -212,7 +216,50 @@ json headerJson(const Scene& scene, const Simulation& sim) {
                 {"time", "eta0 / p"},
                 {"viscosity", "eta0"}};
   h["observables"] = observableDescriptions();
+  h["started_from"] = startedFrom;  // null: prepared from scratch
   return h;
+}
+
+// A run folder's checkpoint with the scene it belongs to, checked against its hash.
+struct SavedRun {
+  CheckpointFile file;
+  Scene scene;
+  std::unique_ptr<Simulation> sim;
+};
+
+SavedRun loadSavedRun(const std::string& dir, const char* verb, bool force, int threads) {
+  const std::string what = std::string("cannot ") + verb + ": ";
+  if (!fs::is_directory(dir)) throw BadInput(what + "'" + dir + "' is not a folder holding a run");
+  SavedRun r;
+  const std::string file = dir + "/checkpoint.bin";
+  try {
+    r.file = readCheckpoint(file);
+  } catch (const CheckpointError& e) {
+    throw BadInput(what + e.what());
+  }
+  if (r.file.header.version != kVersion && !force)
+    throw BadInput(what + "'" + dir + "' was written by shearlab " + r.file.header.version +
+                   ", this is " + kVersion + " (--force to try anyway)");
+  json sceneJson;
+  try {
+    sceneJson = json::parse(r.file.header.sceneJson);
+  } catch (const json::parse_error&) {
+    throw BadInput(what + "the checkpoint's scene is not valid JSON");
+  }
+  const std::string name = sceneJson.value("name", "scene");
+  sceneJson.erase("name");
+  Scene base;
+  base.name = name;
+  r.scene = sceneFromJson(sceneJson, file, base);
+  if (sceneHash(r.scene) != r.file.header.sceneHash)
+    throw BadInput(what + "the checkpoint's scene does not match its hash");
+  BinaryReader reader(r.file.payload.data(), r.file.payload.size());
+  try {
+    r.sim = Simulation::restore(r.scene, reader, threads);
+  } catch (const CheckpointError& e) {
+    throw BadInput(what + e.what());
+  }
+  return r;
 }
 
 class Run {
@@ -231,6 +278,7 @@ class Run {
   }
   std::string path(const char* name) const { return opt_.out + "/" + name; }
   void startFrames();
+  void stopIfSteady();
   void frameIfDue();
   void finishFrames();
 
@@ -245,7 +293,32 @@ class Run {
   std::unique_ptr<Progress> progress_;
   std::unique_ptr<FrameRecorder> frames_;
   int64_t framesEverySteps_ = 0, nextFrameStep_ = 0;
+  double nextSteadyCheck_ = 0;  // until_steady: strain of the next look at the criterion
 };
+
+SteadyCriteria criteriaOf(const Scene& s) {
+  SteadyCriteria c;
+  c.transientBlock = s.transient_block;
+  c.errorBlock = s.error_block;
+  return c;
+}
+
+// until_steady: the criterion is judged every error block once a window could hold enough
+// blocks; the first time it holds, the shear ends at this sample.
+void Run::stopIfSteady() {
+  if (!scene_.until_steady || sim_->inPreshear()) return;
+  const SteadyCriteria c = criteriaOf(scene_);
+  if (nextSteadyCheck_ == 0)
+    nextSteadyCheck_ = scene_.preshear_strain + c.minBlocks * c.errorBlock;
+  if (sim_->strain() + 1e-9 < nextSteadyCheck_) return;
+  nextSteadyCheck_ = sim_->strain() + c.errorBlock;
+  if (!analyseSteadyState(sim_->samples(), c).reached) return;
+  sim_->stopShear();
+  std::ostringstream m;
+  m.precision(3);
+  m << "shearlab: steady state reached at strain " << sim_->strain() << " (until_steady)";
+  progress_->message(m.str());
+}
 
 // Frames at every `framesEvery` of shear strain, from the prepared state (strain 0) on; frame k
 // is the state after k * framesEverySteps shear steps, so a resumed run continues the series.
@@ -315,36 +388,34 @@ void Run::startNew() {
   fs::remove(path("checkpoint.bin"), ec);
   fs::remove(path("summary.json"), ec);
   fs::remove(path("profiles.json"), ec);
-  sim_ = std::make_unique<Simulation>(scene_, std::max(1, opt_.threads));
-  log_.emplace(ObservableLog::create(path("observables.jsonl"), headerJson(scene_, *sim_)));
+  json startedFrom = nullptr;
+  if (opt_.from.empty()) {
+    sim_ = std::make_unique<Simulation>(scene_, std::max(1, opt_.threads));
+  } else {
+    SavedRun source = loadSavedRun(opt_.from, "warm-start", opt_.force, 1);
+    try {
+      sim_ = std::make_unique<Simulation>(scene_, source.sim->state(), std::max(1, opt_.threads));
+    } catch (const std::invalid_argument& e) {
+      throw BadInput(e.what());
+    }
+    startedFrom = {{"run", fs::absolute(opt_.from).lexically_normal().string()},
+                   {"scene", source.scene.name},
+                   {"scene_hash", source.file.header.sceneHash},
+                   {"strain", source.sim->strain()},
+                   {"J", source.scene.J},
+                   {"mu_p", source.scene.mu_p}};
+  }
+  log_.emplace(ObservableLog::create(path("observables.jsonl"),
+                                     headerJson(scene_, *sim_, startedFrom)));
 }
 
 void Run::resume() {
   if (!fs::is_directory(opt_.out))
     throw BadInput("cannot resume: '" + opt_.out + "' is not a folder holding a run");
   prepareOutputFolder(opt_.out, true, opt_.force);
-  CheckpointFile ck;
-  try {
-    ck = readCheckpoint(path("checkpoint.bin"));
-  } catch (const CheckpointError& e) {
-    throw BadInput(std::string("cannot resume: ") + e.what());
-  }
-  if (ck.header.version != kVersion && !opt_.force)
-    throw BadInput("cannot resume: '" + opt_.out + "' was written by shearlab " +
-                   ck.header.version + ", this is " + kVersion + " (--force to try anyway)");
-  json sceneJson;
-  try {
-    sceneJson = json::parse(ck.header.sceneJson);
-  } catch (const json::parse_error&) {
-    throw BadInput("cannot resume: the checkpoint's scene is not valid JSON");
-  }
-  const std::string name = sceneJson.value("name", "scene");
-  sceneJson.erase("name");
-  Scene base;
-  base.name = name;
-  scene_ = sceneFromJson(sceneJson, path("checkpoint.bin"), base);
-  if (sceneHash(scene_) != ck.header.sceneHash)
-    throw BadInput("cannot resume: the checkpoint's scene does not match its hash");
+  SavedRun saved = loadSavedRun(opt_.out, "resume", opt_.force, std::max(1, opt_.threads));
+  const CheckpointFile& ck = saved.file;
+  scene_ = saved.scene;
   std::string logHash;
   try {
     logHash = readObservableLogHeader(path("observables.jsonl")).value("scene_hash", "");
@@ -356,12 +427,7 @@ void Run::resume() {
                    " but the checkpoint to " + ck.header.sceneHash + " (--force to resume anyway)");
   if (static_cast<int64_t>(fs::file_size(path("observables.jsonl"))) < ck.header.logBytes)
     throw BadInput("cannot resume: observables.jsonl is shorter than the checkpoint expects");
-  BinaryReader reader(ck.payload.data(), ck.payload.size());
-  try {
-    sim_ = Simulation::restore(scene_, reader, std::max(1, opt_.threads));
-  } catch (const CheckpointError& e) {
-    throw BadInput(std::string("cannot resume: ") + e.what());
-  }
+  sim_ = std::move(saved.sim);
   priorSeconds_ = ck.header.wallSeconds;
   log_.emplace(ObservableLog::resume(path("observables.jsonl"), ck.header.logBytes));
   lastCheckpointStrain_ = sim_->strain();
@@ -391,7 +457,7 @@ int Run::failNumerical(const std::string& diagnosis) {
 
 int Run::finish() {
   const SteadyState steady =
-      analyseSteadyState(sim_->samples(), scene_.transient_block, scene_.error_block);
+      analyseSteadyState(sim_->samples(), criteriaOf(scene_));
   RunCost cost;
   cost.wallSeconds = wallSeconds();
   cost.prepSteps = sim_->prepSteps();
@@ -448,6 +514,7 @@ int Run::execute() {
       const Sample& s = sim_->takeSample();
       if (auto bad = checkState(*sim_)) return failNumerical(*bad);
       log_->write(s);
+      stopIfSteady();
     }
     frameIfDue();
     if (const int sig = stopSignal()) {

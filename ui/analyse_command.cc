@@ -1,0 +1,94 @@
+#include "analyse_command.h"
+
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+
+#include "engine/analysis/steady_state.h"
+#include "engine/io/observable_log.h"
+#include "run_command.h"
+
+namespace shearlab {
+namespace {
+
+const char kUsage[] = "usage: shearlab analyse RUN_DIR [--time-to-steady]";
+
+// Logs written before samples carried gamma_dot and Omega: take them from the header.
+void fillOlderSamples(const nlohmann::json& header, std::vector<Sample>& samples) {
+  const auto& derived = header.value("derived", nlohmann::json::object());
+  const double gammaDot = derived.value("gamma_dot", NAN), Lx = derived.value("Lx", NAN);
+  for (Sample& s : samples) {
+    if (s.gamma_dot == 0) s.gamma_dot = gammaDot;
+    if (s.Omega == 0) s.Omega = Lx * s.H;
+  }
+}
+
+}  // namespace
+
+int analyseCommand(const std::vector<std::string>& args) {
+  std::string dir;
+  bool timeToSteady = false;
+  for (const auto& a : args) {
+    if (a == "--help" || a == "-h") {
+      std::puts(kUsage);
+      return kExitOk;
+    }
+    if (a == "--time-to-steady")
+      timeToSteady = true;
+    else if (!a.empty() && a[0] != '-' && dir.empty())
+      dir = a;
+    else {
+      std::fprintf(stderr, "shearlab: unexpected argument %s\n%s\n", a.c_str(), kUsage);
+      return kExitBadInput;
+    }
+  }
+  if (dir.empty()) {
+    std::fprintf(stderr, "shearlab: missing RUN_DIR\n%s\n", kUsage);
+    return kExitBadInput;
+  }
+  LogContents log;
+  try {
+    log = readObservableLog(dir + "/observables.jsonl");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "shearlab: cannot analyse '%s': %s\n", dir.c_str(), e.what());
+    return kExitBadInput;
+  }
+  fillOlderSamples(log.header, log.samples);
+  const auto& parameters = log.header.value("parameters", nlohmann::json::object());
+  SteadyCriteria c;
+  c.transientBlock = parameters.value("transient_block", c.transientBlock);
+  c.errorBlock = parameters.value("error_block", c.errorBlock);
+  if (log.samples.empty()) {
+    std::fprintf(stderr, "shearlab: '%s' holds no samples yet\n", dir.c_str());
+    return kExitBadInput;
+  }
+  const SteadyState st = analyseSteadyState(log.samples, c);
+  std::printf("%s: %zu samples to strain %.4g\n", dir.c_str(), log.samples.size(),
+              log.samples.back().strain);
+  for (const auto& line : steadyStateReport(st)) std::printf("  %s\n", line.c_str());
+  if (timeToSteady) {
+    // The run cut at every error block: the first cut whose window is a state point.
+    std::vector<Sample> head;
+    double cut = c.errorBlock, found = -1;
+    for (const Sample& s : log.samples) {
+      head.push_back(s);
+      if (s.strain + 1e-9 < cut) continue;
+      cut += c.errorBlock;
+      if (analyseSteadyState(head, c).reached) {
+        found = s.strain;
+        break;
+      }
+    }
+    if (found >= 0)
+      std::printf("  time to steady: the criterion is first met when the run stops at strain "
+                  "%.4g\n",
+                  found);
+    else
+      std::printf("  time to steady: not met within the %.4g strains of this run\n",
+                  log.samples.back().strain);
+  }
+  return kExitOk;
+}
+
+}  // namespace shearlab
