@@ -44,6 +44,7 @@ double growth(const State& packing, const NeighborList& list, double dtFactor, i
 TEST(Stability, DefaultTimeStepDampsPerturbationsOfAPackingAtRest) {
   // A jammed frictionless packing between the walls, brought close to rest with small steps.
   Scene sc = testing::quickScene(200, 0.0, 0.05);
+  sc.initial_phi = 0.86;  // above frictionless jamming (~0.84): a contact network at fixed gap
   Simulation sim(sc);
   sim.finishPreparation();
   State s = sim.state();
