@@ -19,6 +19,7 @@ add_executable(shearlab_tests
   test_startup.cc
   test_steady_state.cc
   test_walls.cc
+  test_warm_start.cc
 )
 target_link_libraries(shearlab_tests PRIVATE shearlab_cli GTest::gtest GTest::gtest_main)
 target_compile_definitions(shearlab_tests PRIVATE
