@@ -51,7 +51,8 @@ TEST(WarmStart, ReachesTheSteadyStateSoonerThanAFreshStart) {
   for (Simulation* sim : {&warm, &fresh})
     while (!sim->done()) sim->advance(100000);
   const double tWarm = timeToSteady(warm.samples(), c), tFresh = timeToSteady(fresh.samples(), c);
-  std::printf("time to steady at J = 0.03: warm start %g, from the pile %g strain\n", tWarm, tFresh);
+  std::printf("time to steady at J = 0.03: warm start %g, from the pile %g strain\n", tWarm,
+              tFresh);
   EXPECT_LT(tWarm, tFresh);
 }
 

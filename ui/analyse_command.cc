@@ -81,9 +81,10 @@ int analyseCommand(const std::vector<std::string>& args) {
       }
     }
     if (found >= 0)
-      std::printf("  time to steady: the criterion is first met when the run stops at strain "
-                  "%.4g\n",
-                  found);
+      std::printf(
+          "  time to steady: the criterion is first met when the run stops at strain "
+          "%.4g\n",
+          found);
     else
       std::printf("  time to steady: not met within the %.4g strains of this run\n",
                   log.samples.back().strain);
