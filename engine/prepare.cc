@@ -216,8 +216,8 @@ void buildWallsFromSediment(State& st, const Scene& s) {
 }
 
 double estimatedFlowPhi(double J, double mu_p) {
-  const double phiC = 0.84 - 0.04 * mu_p / (mu_p + 0.3);
-  return phiC - 0.86 * std::pow(J, 0.54);
+  const double rough = mu_p / (mu_p + 0.5);
+  return 0.84 - 0.05 * rough - (0.6 + 0.9 * rough) * std::pow(J, 0.577);
 }
 
 double directStartPhi(const Scene& s) {

@@ -35,7 +35,7 @@ double sedimentationGravity(const Scene& s, const State& st);
 // Freezes the strips of a settled packing: exactly N free disks remain between the walls.
 void buildWallsFromSediment(State& st, const Scene& s);
 // Bulk packing fraction of the steady flow at (J, mu_p), a rough fit to shearlab's own runs
-// (docs/physics.md): phi_c(mu_p) - 0.86 J^0.54. Only a starting point; the pre-shear finds the
+// (docs/physics.md): phi_c(mu_p) - a(mu_p) J^0.577. Only a starting point; the pre-shear finds the
 // real one.
 double estimatedFlowPhi(double J, double mu_p);
 // Packing fraction the direct preparation places the disks at: initial_phi, or when that is 0

@@ -208,10 +208,15 @@ void Simulation::setTopWallDrag() {
   const size_t topGrains = state_.p.countKind(Kind::TopWall);
   const double H = state_.walls.gap(), Lx = state_.Lx;
   const double modelDrag = RoughWalls::topWallDrag(scene_.wall_drag, topGrains);
+  // The rate anneals linearly to a tenth over the pre-shear: the wall follows the pressure's
+  // noise less and less, so H ends near its mean rather than at one noisy excursion (at
+  // J = 0.05 and 400 disks the full rate leaves H +-2% off).
+  const double done = static_cast<double>(state_.step) / std::max<int64_t>(1, preshearEndStep_);
+  const double rate = scene_.preshear_rate * (1.0 - 0.9 * std::min(1.0, done));
   if (inPreshear())
-    state_.walls.drag = std::min(
-        modelDrag, std::max(kPressure * Lx / (H * scene_.gammaDot() * scene_.preshear_rate),
-                            0.5 * kViscosity * kDragCoefficient * Lx / H));
+    state_.walls.drag =
+        std::min(modelDrag, std::max(kPressure * Lx / (H * scene_.gammaDot() * rate),
+                                     0.5 * kViscosity * kDragCoefficient * Lx / H));
   else
     state_.walls.drag = modelDrag;
 }
