@@ -30,3 +30,10 @@ add_library(shearlab_io STATIC
   io/xyz.cc
 )
 target_link_libraries(shearlab_io PUBLIC shearlab_engine nlohmann_json::nlohmann_json)
+
+# shearlab_run: one run in its folder (simulation, guards, log with events, checkpoints, frames,
+# final files), driven by `shearlab run` and by the interactive engine thread alike.
+add_library(shearlab_run STATIC
+  run/run.cc
+)
+target_link_libraries(shearlab_run PUBLIC shearlab_io)

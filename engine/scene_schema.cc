@@ -73,26 +73,32 @@ FieldSpec noHash(FieldSpec f) {
   return f;
 }
 
+// Fields a running simulation can take a new value of between two steps.
+FieldSpec live(FieldSpec f) {
+  f.editable = true;
+  return f;
+}
+
 std::vector<FieldSpec> makeFields() {
   return {
-      text("description", &Scene::description, "One line saying what the scene shows."),
+      live(text("description", &Scene::description, "One line saying what the scene shows.")),
       number("N", &Scene::N, "disks", "Number of free disks (wall grains are extra).", 2, 5e7),
       number("seed", &Scene::seed, "-", "Random seed for sizes and initial positions.", 0,
              9007199254740992.0),
-      number("mu_p", &Scene::mu_p, "-",
+      live(number("mu_p", &Scene::mu_p, "-",
              "Particle friction coefficient (Coulomb cap |f_T| <= mu_p f_N). 0 switches "
              "tangential forces and torques off entirely.",
-             0, 100),
-      number("J", &Scene::J, "-", "Imposed viscous number eta0 gamma_dot / p (= gamma_dot here).",
-             0, 10, true),
-      number("Delta", &Scene::Delta, "-", "Stiffness as relative deformation p / k_n.", 1e-6, 0.1),
-      number("strain", &Scene::strain, "-",
-             "Total shear strain after preparation (the most, with until_steady).", 0, 1e6, true),
-      boolean("until_steady", &Scene::until_steady,
-              "Stop as soon as the steady-state criterion is met (strain is then a maximum)."),
-      number("dt_factor", &Scene::dt_factor, "-",
+             0, 100)),
+      live(number("J", &Scene::J, "-", "Imposed viscous number eta0 gamma_dot / p (= gamma_dot here).",
+             0, 10, true)),
+      live(number("Delta", &Scene::Delta, "-", "Stiffness as relative deformation p / k_n.", 1e-6, 0.1)),
+      live(number("strain", &Scene::strain, "-",
+             "Total shear strain after preparation (the most, with until_steady).", 0, 1e6, true)),
+      live(boolean("until_steady", &Scene::until_steady,
+              "Stop as soon as the steady-state criterion is met (strain is then a maximum).")),
+      live(number("dt_factor", &Scene::dt_factor, "-",
              "Time step in units of the contact time: dt = dt_factor eta0 c_d / k_n.", 0, 1.0,
-             true),
+             true)),
       number("aspect", &Scene::aspect, "-", "Box shape L_x / H when Lx is 0.", 0.05, 20),
       number("Lx", &Scene::Lx, "D", "Periodic box width; 0 means from N and aspect.", 0, 1e6),
       choice("size_distribution", &Scene::size_distribution, {"uniform", "bidisperse"},
@@ -106,10 +112,10 @@ std::vector<FieldSpec> makeFields() {
              "Number fraction of large disks (bidisperse).", 0, 1),
       number("wall_thickness", &Scene::wall_thickness, "D",
              "Thickness of each rough wall's strip of frozen grains.", 0.5, 5),
-      number("wall_drag", &Scene::wall_drag, "-",
-             "Top wall drag eta_w in units of eta0 c_d N_topwall.", 1e-3, 1e3),
-      number("bulk_margin", &Scene::bulk_margin, "D",
-             "Bulk statistics use disks at least this far from the wall surfaces.", 0, 1e3),
+      live(number("wall_drag", &Scene::wall_drag, "-",
+             "Top wall drag eta_w in units of eta0 c_d N_topwall.", 1e-3, 1e3)),
+      live(number("bulk_margin", &Scene::bulk_margin, "D",
+             "Bulk statistics use disks at least this far from the wall surfaces.", 0, 1e3)),
       choice("preparation", &Scene::preparation, {"sediment", "direct"},
              "direct: place the disks between the walls at initial_phi and relax the overlaps "
              "at fixed gap (steps independent of N); sediment: settle under gravity onto a "
@@ -123,33 +129,33 @@ std::vector<FieldSpec> makeFields() {
       number("sediment_overlap", &Scene::sediment_overlap, "D",
              "Gravity during sedimentation, as the overlap it would cause at the bottom.", 1e-4,
              0.2),
-      number("prep_max_displacement", &Scene::prep_max_displacement, "D",
-             "Cap on any disk's displacement per step while preparing.", 1e-4, 0.5),
-      number("preshear_strain", &Scene::preshear_strain, "-",
+      live(number("prep_max_displacement", &Scene::prep_max_displacement, "D",
+             "Cap on any disk's displacement per step while preparing.", 1e-4, 0.5)),
+      live(number("preshear_strain", &Scene::preshear_strain, "-",
              "Start-up pre-shear: the first strain of shear during which the gap follows the "
              "pressure affinely (a barostat), so the packing reaches its flowing density in "
              "a strain or two; never part of a steady window. 0: none.",
-             0, 1e4),
-      number("preshear_rate", &Scene::preshear_rate, "-",
+             0, 1e4)),
+      live(number("preshear_rate", &Scene::preshear_rate, "-",
              "Barostat of the pre-shear: d ln H / d strain = preshear_rate (p_top - p) / p.",
-             1e-3, 10, true),
+             1e-3, 10, true)),
       choice("integrator", &Scene::integrator, {"overdamped_explicit"}, "Time integration scheme."),
       choice("boundary", &Scene::boundary, {"walls"},
              "Boundary conditions: rough walls at imposed shear rate and pressure."),
-      number("skin", &Scene::skin, "D",
+      live(number("skin", &Scene::skin, "D",
              "Verlet skin of the neighbour list (speed only; results do not depend on it).", 0.01,
-             2, false),
-      number("sample_every", &Scene::sample_every, "-", "Strain between logged samples.", 0, 1e3,
-             true),
-      number("transient_block", &Scene::transient_block, "-",
+             2, false)),
+      live(number("sample_every", &Scene::sample_every, "-", "Strain between logged samples.", 0, 1e3,
+             true)),
+      live(number("transient_block", &Scene::transient_block, "-",
              "Block length (strain) for detecting the end of the start-up transient.", 0, 1e4,
-             true),
-      number("error_block", &Scene::error_block, "-",
-             "Block length (strain) for the error bars of steady-state means.", 0, 1e4, true),
-      number("max_overlap", &Scene::max_overlap, "D",
-             "The run stops with a diagnosis if any overlap h / D exceeds this.", 1e-6, 1),
-      noHash(number("checkpoint_seconds", &Scene::checkpoint_seconds, "s",
-                    "Wall-clock seconds between checkpoints.", 1, 1e7)),
+             true)),
+      live(number("error_block", &Scene::error_block, "-",
+             "Block length (strain) for the error bars of steady-state means.", 0, 1e4, true)),
+      live(number("max_overlap", &Scene::max_overlap, "D",
+             "The run stops with a diagnosis if any overlap h / D exceeds this.", 1e-6, 1)),
+      live(noHash(number("checkpoint_seconds", &Scene::checkpoint_seconds, "s",
+                    "Wall-clock seconds between checkpoints.", 1, 1e7))),
   };
 }
 

@@ -6,6 +6,7 @@
 
 #include "prepare.h"
 #include "rng.h"
+#include "scene_schema.h"
 
 namespace shearlab {
 namespace {
@@ -340,37 +341,26 @@ std::shared_ptr<const Snapshot> Simulation::snapshot() const {
 }
 
 void Simulation::changeParameters(const Scene& next) {
+  // The schema says which fields may change while running; the others define the particles,
+  // the box or the start.
   std::vector<std::string> fixed;
-  auto same = [&](bool equal, const char* name) {
-    if (!equal) fixed.push_back(name);
-  };
-  same(next.N == scene_.N, "N");
-  same(next.seed == scene_.seed, "seed");
-  same(next.aspect == scene_.aspect && next.Lx == scene_.Lx, "aspect/Lx");
-  same(next.size_distribution == scene_.size_distribution && next.d_min == scene_.d_min &&
-           next.d_max == scene_.d_max && next.size_ratio == scene_.size_ratio &&
-           next.large_fraction == scene_.large_fraction,
-       "size distribution");
-  same(next.wall_thickness == scene_.wall_thickness, "wall_thickness");
-  same(next.preparation == scene_.preparation && next.initial_layout == scene_.initial_layout &&
-           next.initial_phi == scene_.initial_phi &&
-           next.sediment_overlap == scene_.sediment_overlap,
-       "preparation");
-  same(next.integrator == scene_.integrator && next.boundary == scene_.boundary,
-       "integrator/boundary");
+  for (const FieldSpec& f : sceneFields())
+    if (!f.editable && f.valueText(next) != f.valueText(scene_)) fixed.push_back(f.name);
   if (!fixed.empty()) {
     std::string m = "cannot change a running simulation's";
     for (const auto& f : fixed) m += " " + f;
     throw std::invalid_argument(m + ": start a new run instead");
   }
-  const double remaining = next.strain - state_.strain;
+  // The run still ends on a sample: whole sampling intervals from the last sample taken.
+  const double sampled = samples_.empty() ? 0.0 : samples_.back().strain;
+  const double remaining = next.strain - sampled;
   scene_ = next;
   if (walls_) setTopWallDrag();
   if (phase_ == Phase::Shear || phase_ == Phase::Done) {
     law_ = ContactLaw{scene_.kn(), scene_.kt(), scene_.mu_p};
     stepsPerSample_ = scene_.stepsPerSample();
     const int64_t samples = std::max<int64_t>(0, std::llround(remaining / scene_.sample_every));
-    endStep_ = state_.step + samples * stepsPerSample_;
+    endStep_ = std::max(state_.step, lastSampleStep_ + samples * stepsPerSample_);
     phase_ = state_.step >= endStep_ ? Phase::Done : Phase::Shear;
   } else if (law_.friction()) {
     law_ = ContactLaw{scene_.kn(), scene_.kt(), scene_.mu_p};

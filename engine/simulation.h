@@ -69,9 +69,10 @@ class Simulation {
 
   void save(BinaryWriter& out) const;
 
-  // Changes parameters of a running simulation (between two steps): J, mu_p, Delta,
-  // dt_factor, wall_drag, strain, sampling and guard settings. Fields that define the
-  // particles or the geometry cannot change: std::invalid_argument names them.
+  // Changes parameters of a running simulation (between two steps): the fields the schema
+  // marks editable (J, mu_p, Delta, dt_factor, wall_drag, strain, sampling and guard
+  // settings, ...). Others define the particles, the box or the start: std::invalid_argument
+  // names them.
   void changeParameters(const Scene& next);
 
   // Fault injection for tests of the guards: direct write access to the state. Nothing else

@@ -15,13 +15,14 @@ add_executable(shearlab_tests
   test_presets.cc
   test_shipped_presets.cc
   test_regression.cc
+  test_run.cc
   test_stability.cc
   test_startup.cc
   test_steady_state.cc
   test_walls.cc
   test_warm_start.cc
 )
-target_link_libraries(shearlab_tests PRIVATE shearlab_cli GTest::gtest GTest::gtest_main)
+target_link_libraries(shearlab_tests PRIVATE shearlab_cli shearlab_run GTest::gtest GTest::gtest_main)
 target_compile_definitions(shearlab_tests PRIVATE
   SHEARLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SHEARLAB_BINARY="$<TARGET_FILE:shearlab>")

@@ -19,7 +19,8 @@ TEST(EnergyIdentity, ContactPowerEqualsBodyPowerAtEveryStep) {
       sim.advance(1);
       const ContactPower c = sim.lastStepContactPower();  // -sum u . f
       const double body = testing::bodyPower(sim.state());
-      const double scale = std::abs(body) + std::abs(c.normal) + std::abs(c.sliding) + 1e-300;
+      const double scale = testing::bodyPowerMagnitude(sim.state()) + std::abs(c.normal) +
+                           std::abs(c.sliding) + 1e-300;
       ASSERT_NEAR((c.total() + body) / scale, 0.0, 1e-11) << "mu_p " << mu << " step " << k;
       // P_ext = D_visc + D_cont, the step's own numbers.
       const StepRecord& r = sim.lastStep();

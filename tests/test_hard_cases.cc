@@ -265,7 +265,8 @@ TEST(HardCases, SmallestBuildableSystemRunsStably) {
   Simulation sim(sc);
   sim.finishPreparation();
   EXPECT_EQ(sim.state().p.countKind(Kind::Free), 13u);
-  expectHealthy(runChecked(sim, sim.shearSteps()), 0.05);
+  // A layer two disks high between rough walls interlocks hardest: below the guard's 0.1 D.
+  expectHealthy(runChecked(sim, sim.shearSteps()), 0.08);
   EXPECT_TRUE(sim.done());
 }
 

@@ -70,6 +70,16 @@ inline double bodyPower(const State& s) {
   return sum;
 }
 
+// Sum of the magnitudes of the terms of bodyPower: the scale of its rounding error (terms
+// cancel, e.g. while the pre-shear moves every grain with the dilating wall).
+inline double bodyPowerMagnitude(const State& s) {
+  double sum = 0;
+  for (size_t i = 0; i < s.p.size(); ++i)
+    sum += std::abs(s.p.vx[i] * s.p.fx[i]) + std::abs(s.p.vy[i] * s.p.fy[i]) +
+           std::abs(s.p.w[i] * s.p.tq[i]);
+  return sum;
+}
+
 // Elastic energy of the normal springs of the stored contacts.
 inline double normalElasticEnergy(const NeighborList& nl, double kn) {
   double e = 0;

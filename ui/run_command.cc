@@ -19,15 +19,10 @@
 
 #include "engine/analysis/steady_state.h"
 #include "engine/checkpoint.h"
-#include "engine/guards.h"
-#include "engine/io/observable_log.h"
 #include "engine/io/preset.h"
-#include "engine/io/profiles_json.h"
-#include "engine/io/summary.h"
-#include "engine/io/xyz.h"
 #include "engine/prepare.h"
+#include "engine/run/run.h"
 #include "engine/simulation.h"
-#include "engine/version.h"
 #include "progress.h"
 #include "render/headless.h"
 #include "signals.h"
@@ -133,198 +128,37 @@ RunOptions parseOptions(const std::vector<std::string>& args) {
   return o;
 }
 
-// What this process may allocate: the least of the memory available on the machine, the
-// cgroup's limit (containers, batch systems) and the address-space limit (ulimit -v).
-double availableMemoryBytes() {
-  double available = 0;
-  {
-    std::ifstream f("/proc/meminfo");
-    std::string key;
-    double kb = 0;
-    while (f >> key >> kb) {
-      if (key == "MemAvailable:") available = kb * 1024;
-      f.ignore(256, '\n');
-    }
-  }
-  auto lower = [&](double limit) {
-    if (limit > 0 && (available <= 0 || limit < available)) available = limit;
-  };
-  for (const char* file :
-       {"/sys/fs/cgroup/memory.max", "/sys/fs/cgroup/memory/memory.limit_in_bytes"}) {
-    std::ifstream f(file);
-    double limit = 0;
-    if (f >> limit) lower(limit);  // "max" (no limit) does not parse
-  }
-  rlimit rl{};
-  if (getrlimit(RLIMIT_AS, &rl) == 0 && rl.rlim_cur != RLIM_INFINITY)
-    lower(static_cast<double>(rl.rlim_cur));
-  return available;
-}
+// The renderer's frame recorder behind the engine's SnapshotSink.
+class RecorderSink final : public SnapshotSink {
+ public:
+  explicit RecorderSink(std::unique_ptr<FrameRecorder> r) : recorder_(std::move(r)) {}
+  void submit(std::shared_ptr<const Snapshot> s) override { recorder_->submit(std::move(s)); }
+  void finish() override { recorder_->finish(); }
 
-void checkMemory(const Scene& s) {
-  const double need = estimatedMemoryBytes(s), have = availableMemoryBytes();
-  if (have > 0 && need > 0.8 * have) {
-    std::ostringstream m;
-    m.precision(3);
-    m << "field 'N' = " << s.N << " would need about " << need / 1e9 << " GB of memory, but only "
-      << have / 1e9 << " GB are available: lower N";
-    throw BadInput(m.str());
-  }
-}
-
-void prepareOutputFolder(const std::string& dir, bool resuming, bool force) {
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw BadInput("cannot create output folder '" + dir + "': " + ec.message());
-  if (!fs::is_directory(dir)) throw BadInput("output path '" + dir + "' is not a folder");
-  const std::string probe = dir + "/.shearlab-write-test";
-  {
-    std::ofstream f(probe);
-    f << "test\n";
-    f.flush();
-    if (!f) {
-      fs::remove(probe, ec);
-      throw BadInput("output folder '" + dir + "' is not writable (or the disk is full)");
-    }
-  }
-  fs::remove(probe, ec);
-  if (!resuming && !force &&
-      (fs::exists(dir + "/observables.jsonl") || fs::exists(dir + "/checkpoint.bin")))
-    throw BadInput("output folder '" + dir + "' already holds a run: resume it with --resume " +
-                   dir + ", overwrite it with --force, or choose another --out");
-}
-
-json headerJson(const Scene& scene, const Simulation& sim, const json& startedFrom) {
-  json h;
-  h["shearlab_log"] = 1;
-  h["version"] = kVersion;
-  h["scene"] = scene.name;
-  h["description"] = scene.description;
-  h["scene_hash"] = sceneHash(scene);
-  h["parameters"] = sceneToJson(scene);
-  h["derived"] = {{"k_n", scene.kn()},
-                  {"k_t", scene.kt()},
-                  {"c_d", kDragCoefficient},
-                  {"gamma_dot", scene.gammaDot()},
-                  {"dt", scene.dt()},
-                  {"steps_per_strain", scene.stepsPerStrain()},
-                  {"Lx", boxWidth(scene)},
-                  {"free_disks", scene.N},
-                  {"grains", sim.state().p.size()}};
-  h["units"] = {{"length", "mean diameter D"},
-                {"stress", "imposed pressure p"},
-                {"time", "eta0 / p"},
-                {"viscosity", "eta0"}};
-  h["observables"] = observableDescriptions();
-  h["started_from"] = startedFrom;  // null: prepared from scratch
-  return h;
-}
-
-// A run folder's checkpoint with the scene it belongs to, checked against its hash.
-struct SavedRun {
-  CheckpointFile file;
-  Scene scene;
-  std::unique_ptr<Simulation> sim;
+ private:
+  std::unique_ptr<FrameRecorder> recorder_;
 };
 
-SavedRun loadSavedRun(const std::string& dir, const char* verb, bool force, int threads) {
-  const std::string what = std::string("cannot ") + verb + ": ";
-  if (!fs::is_directory(dir)) throw BadInput(what + "'" + dir + "' is not a folder holding a run");
-  SavedRun r;
-  const std::string file = dir + "/checkpoint.bin";
-  try {
-    r.file = readCheckpoint(file);
-  } catch (const CheckpointError& e) {
-    throw BadInput(what + e.what());
-  }
-  if (r.file.header.version != kVersion && !force)
-    throw BadInput(what + "'" + dir + "' was written by shearlab " + r.file.header.version +
-                   ", this is " + kVersion + " (--force to try anyway)");
-  json sceneJson;
-  try {
-    sceneJson = json::parse(r.file.header.sceneJson);
-  } catch (const json::parse_error&) {
-    throw BadInput(what + "the checkpoint's scene is not valid JSON");
-  }
-  const std::string name = sceneJson.value("name", "scene");
-  sceneJson.erase("name");
-  Scene base;
-  base.name = name;
-  r.scene = sceneFromJson(sceneJson, file, base);
-  if (sceneHash(r.scene) != r.file.header.sceneHash)
-    throw BadInput(what + "the checkpoint's scene does not match its hash");
-  BinaryReader reader(r.file.payload.data(), r.file.payload.size());
-  try {
-    r.sim = Simulation::restore(r.scene, reader, threads);
-  } catch (const CheckpointError& e) {
-    throw BadInput(what + e.what());
-  }
-  return r;
-}
-
-class Run {
+// The command line around an engine Run: options, progress, signals, the frame recorder.
+class RunCommand {
  public:
-  Run(RunOptions o) : opt_(std::move(o)) {}
+  explicit RunCommand(RunOptions o) : opt_(std::move(o)) {}
   int execute();
 
  private:
-  void startNew();
-  void resume();
-  void checkpoint();
+  void startFrames();
   int finish();
   int failNumerical(const std::string& diagnosis);
-  double wallSeconds() const {
-    return priorSeconds_ + std::chrono::duration<double>(Clock::now() - started_).count();
-  }
-  std::string path(const char* name) const { return opt_.out + "/" + name; }
-  void startFrames();
-  void stopIfSteady();
-  void frameIfDue();
-  void finishFrames();
 
   RunOptions opt_;
-  Scene scene_;
-  std::unique_ptr<Simulation> sim_;
-  std::optional<ObservableLog> log_;
-  Clock::time_point started_ = Clock::now();
-  double priorSeconds_ = 0;
-  double lastCheckpointStrain_ = -1;
-  std::string lastCheckpointWhere_ = "none yet";
+  std::unique_ptr<Run> run_;
   std::unique_ptr<Progress> progress_;
-  std::unique_ptr<FrameRecorder> frames_;
-  int64_t framesEverySteps_ = 0, nextFrameStep_ = 0;
-  double nextSteadyCheck_ = 0;  // until_steady: strain of the next look at the criterion
 };
 
-SteadyCriteria criteriaOf(const Scene& s) {
-  SteadyCriteria c;
-  c.transientBlock = s.transient_block;
-  c.errorBlock = s.error_block;
-  return c;
-}
-
-// until_steady: the criterion is judged every error block once a window could hold enough
-// blocks; the first time it holds, the shear ends at this sample.
-void Run::stopIfSteady() {
-  if (!scene_.until_steady || sim_->inPreshear()) return;
-  const SteadyCriteria c = criteriaOf(scene_);
-  if (nextSteadyCheck_ == 0)
-    nextSteadyCheck_ = scene_.preshear_strain + c.minBlocks * c.errorBlock;
-  if (sim_->strain() + 1e-9 < nextSteadyCheck_) return;
-  nextSteadyCheck_ = sim_->strain() + c.errorBlock;
-  if (!analyseSteadyState(sim_->samples(), c).reached) return;
-  sim_->stopShear();
-  std::ostringstream m;
-  m.precision(3);
-  m << "shearlab: steady state reached at strain " << sim_->strain() << " (until_steady)";
-  progress_->message(m.str());
-}
-
-// Frames at every `framesEvery` of shear strain, from the prepared state (strain 0) on; frame k
-// is the state after k * framesEverySteps shear steps, so a resumed run continues the series.
-// The settings are kept in DIR/frames/settings.json for --resume.
-void Run::startFrames() {
-  const std::string dir = path("frames"), settingsFile = dir + "/settings.json";
+// Frames at every `framesEvery` of shear strain; the settings are kept in
+// DIR/frames/settings.json for --resume.
+void RunCommand::startFrames() {
+  const std::string dir = run_->path("frames"), settingsFile = dir + "/settings.json";
   if (!opt_.resume.empty() && !opt_.frames && fs::exists(settingsFile)) {
     const json j = json::parse(std::ifstream(settingsFile));
     opt_.frames = true;
@@ -342,16 +176,17 @@ void Run::startFrames() {
                                          {"height", opt_.frame.height},
                                          {"color", opt_.frame.color}}
                                         .dump(2));
-  framesEverySteps_ =
-      std::max<int64_t>(1, std::llround(opt_.framesEvery / (scene_.gammaDot() * scene_.dt())));
-  const bool shearing = sim_->phase() == Phase::Shear || sim_->phase() == Phase::Done;
-  nextFrameStep_ = shearing ? (sim_->state().step / framesEverySteps_ + 1) * framesEverySteps_ : 0;
+  const Scene& scene = run_->scene();
+  const int64_t every =
+      std::max<int64_t>(1, std::llround(opt_.framesEvery / (scene.gammaDot() * scene.dt())));
+  const Simulation& sim = run_->simulation();
+  const bool shearing = sim.phase() == Phase::Shear || sim.phase() == Phase::Done;
   FrameRecorderOptions o;
-  o.firstIndex = nextFrameStep_ / framesEverySteps_;
+  o.firstIndex = shearing ? sim.state().step / every + 1 : 0;
   // Frames get the cores the engine leaves idle, below the stepping thread's priority, so
   // they slow the run only when they cannot keep up. LP_NUM_THREADS sizes llvmpipe's
   // rasteriser pool (read when the context is made; a user's own setting wins).
-  const int spareCores = std::max(1, omp_get_num_procs() - sim_->threads());
+  const int spareCores = std::max(1, omp_get_num_procs() - sim.threads());
   o.writerThreads = spareCores;
   o.background = true;
   ::setenv("LP_NUM_THREADS", std::to_string(spareCores).c_str(), 0);
@@ -362,179 +197,84 @@ void Run::startFrames() {
         "for them (no frame is dropped)");
   };
   try {
-    frames_ = makePngFrameRecorder(dir, opt_.frame, o);
+    run_->setFrames(std::make_unique<RecorderSink>(makePngFrameRecorder(dir, opt_.frame, o)),
+                    opt_.framesEvery);
   } catch (const FramesUnavailable& e) {
     throw BadInput(std::string("--frames: ") + e.what());
   }
 }
 
-void Run::frameIfDue() {
-  if (!frames_ || (sim_->phase() != Phase::Shear && sim_->phase() != Phase::Done)) return;
-  if (sim_->state().step < nextFrameStep_) return;
-  frames_->submit(sim_->snapshot());
-  nextFrameStep_ += framesEverySteps_;
-}
-
-void Run::finishFrames() {
-  if (frames_) frames_->finish();
-}
-
-void Run::startNew() {
-  scene_ = loadPreset(opt_.preset);
-  for (const auto& s : opt_.sets) applyOverride(scene_, s);
-  checkMemory(scene_);
-  prepareOutputFolder(opt_.out, false, opt_.force);
-  std::error_code ec;
-  fs::remove(path("checkpoint.bin"), ec);
-  fs::remove(path("summary.json"), ec);
-  fs::remove(path("profiles.json"), ec);
-  json startedFrom = nullptr;
-  if (opt_.from.empty()) {
-    sim_ = std::make_unique<Simulation>(scene_, std::max(1, opt_.threads));
-  } else {
-    SavedRun source = loadSavedRun(opt_.from, "warm-start", opt_.force, 1);
-    try {
-      sim_ = std::make_unique<Simulation>(scene_, source.sim->state(), std::max(1, opt_.threads));
-    } catch (const std::invalid_argument& e) {
-      throw BadInput(e.what());
-    }
-    startedFrom = {{"run", fs::absolute(opt_.from).lexically_normal().string()},
-                   {"scene", source.scene.name},
-                   {"scene_hash", source.file.header.sceneHash},
-                   {"strain", source.sim->strain()},
-                   {"J", source.scene.J},
-                   {"mu_p", source.scene.mu_p}};
-  }
-  log_.emplace(ObservableLog::create(path("observables.jsonl"),
-                                     headerJson(scene_, *sim_, startedFrom)));
-}
-
-void Run::resume() {
-  if (!fs::is_directory(opt_.out))
-    throw BadInput("cannot resume: '" + opt_.out + "' is not a folder holding a run");
-  prepareOutputFolder(opt_.out, true, opt_.force);
-  SavedRun saved = loadSavedRun(opt_.out, "resume", opt_.force, std::max(1, opt_.threads));
-  const CheckpointFile& ck = saved.file;
-  scene_ = saved.scene;
-  std::string logHash;
-  try {
-    logHash = readObservableLogHeader(path("observables.jsonl")).value("scene_hash", "");
-  } catch (const std::exception& e) {
-    throw BadInput(std::string("cannot resume: ") + e.what());
-  }
-  if (logHash != ck.header.sceneHash && !opt_.force)
-    throw BadInput("cannot resume: observables.jsonl belongs to scene " + logHash +
-                   " but the checkpoint to " + ck.header.sceneHash + " (--force to resume anyway)");
-  if (static_cast<int64_t>(fs::file_size(path("observables.jsonl"))) < ck.header.logBytes)
-    throw BadInput("cannot resume: observables.jsonl is shorter than the checkpoint expects");
-  sim_ = std::move(saved.sim);
-  priorSeconds_ = ck.header.wallSeconds;
-  log_.emplace(ObservableLog::resume(path("observables.jsonl"), ck.header.logBytes));
-  lastCheckpointStrain_ = sim_->strain();
-  lastCheckpointWhere_ = path("checkpoint.bin");
-}
-
-void Run::checkpoint() {
-  CheckpointHeader h;
-  h.version = kVersion;
-  h.sceneHash = sceneHash(scene_);
-  h.sceneJson = sceneToJson(scene_).dump();
-  h.logBytes = log_->bytes();
-  h.wallSeconds = wallSeconds();
-  writeCheckpoint(path("checkpoint.bin"), h, *sim_);
-  lastCheckpointStrain_ = sim_->strain();
-  std::ostringstream m;
-  m << path("checkpoint.bin") << " (" << sim_->status() << ")";
-  lastCheckpointWhere_ = m.str();
-}
-
-int Run::failNumerical(const std::string& diagnosis) {
+int RunCommand::failNumerical(const std::string& diagnosis) {
   std::cerr << "shearlab: numerical failure: " << diagnosis << "\n"
-            << "shearlab: the log " << path("observables.jsonl") << " is complete up to the last "
-            << "sample; last good checkpoint: " << lastCheckpointWhere_ << "\n";
+            << "shearlab: the log " << run_->path("observables.jsonl")
+            << " is complete up to the last sample; last good checkpoint: "
+            << run_->lastCheckpoint() << "\n";
   return kExitNumerical;
 }
 
-int Run::finish() {
-  const SteadyState steady =
-      analyseSteadyState(sim_->samples(), criteriaOf(scene_));
-  RunCost cost;
-  cost.wallSeconds = wallSeconds();
-  cost.prepSteps = sim_->prepSteps();
-  cost.shearSteps = sim_->state().step;
-  cost.particles = static_cast<double>(sim_->state().p.size());
-  cost.threads = sim_->threads();
-  const json summary = summaryJson(scene_, steady, cost, sim_->warnings());
-  writeFileAtomically(path("summary.json"), summary.dump(2) + "\n");
-  const json profiles = profilesJson(sim_->profiles(), steady.startStrain, steady.endStrain);
-  writeFileAtomically(path("profiles.json"), profiles.dump(2) + "\n");
-  const auto snapshot = sim_->snapshot();
-  writeExtendedXyz(path("final.xyz"), *snapshot);
-  writeContacts(path("final.contacts"), *snapshot);
-  checkpoint();
-
+int RunCommand::finish() {
+  const RunResult r = run_->finish();
+  const SteadyState& steady = r.steady;
   auto show = [&](const char* name) {
     const auto it = steady.values.find(name);
     if (it == steady.values.end()) return;
     std::printf("  %-16s %12.5g +- %.2g\n", name, it->second.mean, it->second.error);
   };
-  std::printf("shearlab: %s finished: %s\n", scene_.name.c_str(), opt_.out.c_str());
+  std::printf("shearlab: %s finished: %s\n", run_->scene().name.c_str(), opt_.out.c_str());
   for (const auto& line : steadyStateReport(steady)) std::printf("  %s\n", line.c_str());
   for (const char* name : {"mu", "phi", "J", "L", "L_T", "L_R", "chi", "z"}) show(name);
   std::printf("  %-16s %12.3g\n", "energy_residual", steady.energyResidual);
   std::printf("  %-16s %12.3g  (%.1f s on %d thread%s)\n", "particle-steps/s",
-              cost.particleStepsPerSecond(), cost.wallSeconds, cost.threads,
-              cost.threads == 1 ? "" : "s");
-  for (const auto& w : sim_->warnings()) std::printf("  warning: %s\n", w.c_str());
+              r.cost.particleStepsPerSecond(), r.cost.wallSeconds, r.cost.threads,
+              r.cost.threads == 1 ? "" : "s");
+  for (const auto& w : run_->simulation().warnings()) std::printf("  warning: %s\n", w.c_str());
   return kExitOk;
 }
 
-int Run::execute() {
-  if (opt_.resume.empty())
-    startNew();
-  else
-    resume();
-  if (opt_.threads == 0)  // not given: as many as the system size makes worthwhile
-    sim_->setThreads(recommendedThreads(sim_->state().p.size(), omp_get_max_threads()));
-  if (sim_->done()) {
+int RunCommand::execute() {
+  try {
+    if (opt_.resume.empty()) {
+      Scene scene = loadPreset(opt_.preset);
+      for (const auto& s : opt_.sets) applyOverride(scene, s);
+      RunStart start;
+      start.folder = opt_.out;
+      start.force = opt_.force;
+      start.threads = opt_.threads;
+      start.warmFrom = opt_.from;
+      run_ = Run::create(scene, start);
+    } else {
+      run_ = Run::resume(opt_.out, opt_.force, opt_.threads);
+    }
+  } catch (const RunInputError& e) {
+    throw BadInput(e.what());
+  }
+  if (run_->simulation().done()) {
     std::fprintf(stderr, "shearlab: the run in %s is already complete; rewriting its summary\n",
                  opt_.out.c_str());
     return finish();
   }
   installStopHandlers();
   progress_ = std::make_unique<Progress>(!opt_.quiet, ::isatty(STDERR_FILENO) != 0);
+  Progress* progress = progress_.get();
+  run_->onMessage = [progress](const std::string& line) { progress->message(line); };
   startFrames();
-  frameIfDue();  // a run resumed at the start of shear, or one prepared by a checkpoint
-  auto lastCheckpoint = Clock::now();
-  int64_t steps = 0;
-  while (!sim_->done()) {
-    sim_->step();
-    if (auto bad = checkStep(*sim_)) return failNumerical(*bad);
-    if (sim_->sampleDue()) {
-      const Sample& s = sim_->takeSample();
-      if (auto bad = checkState(*sim_)) return failNumerical(*bad);
-      log_->write(s);
-      stopIfSteady();
-    }
-    frameIfDue();
+  // Batches short enough that a signal, the progress bar and a checkpoint come promptly.
+  constexpr int64_t kBatch = 64;
+  while (!run_->simulation().done()) {
+    const RunEvents events = run_->advance(kBatch);
+    if (events.failure) return failNumerical(*events.failure);
     if (const int sig = stopSignal()) {
-      finishFrames();
-      checkpoint();
+      run_->finishFrames();
+      run_->checkpoint();
       progress_->message("shearlab: stopped by signal " + std::to_string(sig) + " (" +
-                         sim_->status() +
+                         run_->simulation().status() +
                          "); checkpoint written. Continue with: shearlab run --resume " + opt_.out);
       return kExitInterrupted + (sig == SIGTERM ? 13 : 0);
     }
-    if ((++steps & 255) == 0 &&
-        std::chrono::duration<double>(Clock::now() - lastCheckpoint).count() >
-            scene_.checkpoint_seconds) {
-      checkpoint();
-      lastCheckpoint = Clock::now();
-    }
-    progress_->update(*sim_);
+    progress_->update(run_->simulation());
   }
-  finishFrames();
-  progress_->finish(*sim_);
+  run_->finishFrames();
+  progress_->finish(run_->simulation());
   return finish();
 }
 
@@ -542,8 +282,11 @@ int Run::execute() {
 
 int runCommand(const std::vector<std::string>& args) {
   try {
-    return Run(parseOptions(args)).execute();
+    return RunCommand(parseOptions(args)).execute();
   } catch (const BadInput& e) {
+    std::cerr << "shearlab: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const RunInputError& e) {
     std::cerr << "shearlab: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const PresetError& e) {

@@ -126,6 +126,12 @@ void ObservableLog::write(const Sample& s) {
   writeLine(sampleToJson(s).dump());
 }
 
+void ObservableLog::writeEvent(const json& event) {
+  json line = event;
+  line["type"] = "event";
+  writeLine(line.dump());
+}
+
 json readObservableLogHeader(const std::string& path) {
   std::ifstream f(path);
   if (!f) throw std::runtime_error("cannot open '" + path + "'");
@@ -154,6 +160,8 @@ LogContents readObservableLog(const std::string& path) {
     }
     if (number == 1)
       out.header = j;
+    else if (j.is_object() && j.value("type", "sample") == "event")
+      out.events.push_back(j);
     else
       out.samples.push_back(sampleFromJson(j));
   }

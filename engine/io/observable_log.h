@@ -26,6 +26,9 @@ class ObservableLog {
   ~ObservableLog();
 
   void write(const Sample& s);
+  // A line that is not a sample (a parameter edit, ...): written as given; it carries
+  // "type": "event" so readers keep it apart from the samples.
+  void writeEvent(const nlohmann::json& event);
   int64_t bytes() const { return bytes_; }
   const std::string& path() const { return path_; }
 
@@ -42,6 +45,7 @@ class ObservableLog {
 struct LogContents {
   nlohmann::json header;
   std::vector<Sample> samples;
+  std::vector<nlohmann::json> events;  // lines with "type": "event", in order
 };
 LogContents readObservableLog(const std::string& path);
 // Just the header line (the rest may be cut short by a crash or a full disk).

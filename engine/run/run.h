@@ -1,0 +1,113 @@
+// One run of a scene in its folder: the simulation, its guards, its log (samples and parameter
+// edits as events), its checkpoints, frames and the files written at the end. `shearlab run`
+// and the interactive engine thread both drive this one type, so a run started from the window
+// writes exactly what a headless run writes. Stepping returns what happened as events (samples
+// taken, a guard's diagnosis, the steady state met, the end): a caller that steps in batches
+// cannot merge or miss a sampling interval.
+#pragma once
+#include <functional>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "../analysis/steady_state.h"
+#include "../io/observable_log.h"
+#include "../io/summary.h"
+#include "../scene.h"
+#include "../simulation.h"
+#include "../snapshot.h"
+
+namespace shearlab {
+
+// Bad input (a folder, checkpoint, field or value that cannot be used): nothing was run.
+struct RunInputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct RunStart {
+  std::string folder;
+  bool force = false;      // overwrite a folder that holds a run
+  int threads = 0;         // 0: as many as the system size makes worthwhile
+  std::string warmFrom;    // another run's folder: start from its last checkpointed state
+};
+
+// Where frames go (the renderer's recorder in the CLI; nothing in tests).
+class SnapshotSink {
+ public:
+  virtual ~SnapshotSink() = default;
+  virtual void submit(std::shared_ptr<const Snapshot> snapshot) = 0;
+  virtual void finish() = 0;
+};
+
+struct RunEvents {
+  int samples = 0;                     // samples taken (and logged) in this call
+  std::optional<std::string> failure;  // a guard stopped the run: its diagnosis
+  bool steadyReached = false;          // until_steady: the criterion was met, shear ended
+  bool done = false;                   // the shear has ended
+};
+
+struct RunResult {
+  SteadyState steady;
+  RunCost cost;
+};
+
+class Run {
+ public:
+  static std::unique_ptr<Run> create(const Scene& scene, const RunStart& start);
+  static std::unique_ptr<Run> resume(const std::string& folder, bool force, int threads);
+  ~Run();
+
+  // Steps until `maxSteps` are done, the shear ends, or a guard fails (the log is complete up
+  // to the last sample then). Checkpoints every checkpoint_seconds of wall time.
+  RunEvents advance(int64_t maxSteps);
+  // A live edit between two steps: validated against the schema (range, and whether it may
+  // change while running), applied, and logged as an event line; the checkpoint carries it.
+  void setParameter(const std::string& field, const nlohmann::json& value,
+                    const std::string& source);
+  void checkpoint();
+  // summary.json, profiles.json, final.xyz, final.contacts and a last checkpoint.
+  RunResult finish();
+
+  // Frames every `everyStrain` of shear strain from the prepared state (strain 0) on; frame k
+  // is the state after k frame intervals, so a resumed run continues the series.
+  void setFrames(std::unique_ptr<SnapshotSink> sink, double everyStrain);
+  int64_t nextFrameIndex() const;
+  void finishFrames();
+
+  const Simulation& simulation() const { return *sim_; }
+  Simulation& simulationForThreads() { return *sim_; }
+  const Scene& scene() const { return sim_->scene(); }
+  const std::string& folder() const { return folder_; }
+  std::string path(const char* name) const { return folder_ + "/" + name; }
+  double wallSeconds() const;
+  const std::string& lastCheckpoint() const { return lastCheckpointWhere_; }
+  // Called with a line for the user (until_steady met, ...).
+  std::function<void(const std::string&)> onMessage;
+
+ private:
+  Run() = default;
+  void stopIfSteady(RunEvents& events);
+  void frameIfDue();
+
+  std::string folder_;
+  std::unique_ptr<Simulation> sim_;
+  std::optional<ObservableLog> log_;
+  double priorSeconds_ = 0;
+  double startedAt_ = 0;  // steady-clock seconds
+  double lastCheckpointAt_ = 0;
+  int64_t stepsSinceClock_ = 0;  // the wall clock is read every 256 steps, whatever the batch
+  std::string lastCheckpointWhere_ = "none yet";
+  double nextSteadyCheck_ = 0;
+  std::unique_ptr<SnapshotSink> frames_;
+  int64_t framesEverySteps_ = 0, nextFrameStep_ = 0;
+};
+
+SteadyCriteria criteriaOf(const Scene& s);
+
+// What this process may allocate (MemAvailable, cgroup and ulimit -v); refuses a scene that
+// would not fit with a message naming N.
+void checkMemory(const Scene& s);
+
+}  // namespace shearlab
