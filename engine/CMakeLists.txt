@@ -27,6 +27,7 @@ add_library(shearlab_io STATIC
   io/preset.cc
   io/profiles_json.cc
   io/summary.cc
+  io/trajectory.cc
   io/xyz.cc
 )
 target_link_libraries(shearlab_io PUBLIC shearlab_engine nlohmann_json::nlohmann_json)

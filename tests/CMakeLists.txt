@@ -12,6 +12,7 @@ add_executable(shearlab_tests
   test_guards.cc
   test_hard_cases.cc
   test_neighbors.cc
+  test_outputs.cc
   test_presets.cc
   test_shipped_presets.cc
   test_regression.cc

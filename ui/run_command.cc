@@ -24,6 +24,7 @@
 #include "engine/io/preset.h"
 #include "engine/io/profiles_json.h"
 #include "engine/io/summary.h"
+#include "engine/io/trajectory.h"
 #include "engine/io/xyz.h"
 #include "engine/prepare.h"
 #include "engine/simulation.h"
@@ -50,6 +51,7 @@ struct RunOptions {
   bool force = false, quiet = false;
   bool frames = false;
   double framesEvery = 0.1;  // strain between frames
+  double dumpEvery = 0;      // strain between trajectory frames; 0: no trajectory
   FrameSettings frame;
   bool frameOptionsGiven = false;
 };
@@ -57,7 +59,8 @@ struct RunOptions {
 const char kUsage[] =
     "usage: shearlab run PRESET [--out DIR] [--set key=value]... [--threads N] [--force] "
     "[--quiet]\n"
-    "                           [--from RUN_DIR] [--frames [--frames-every STRAIN] [--size WxH] [--color MODE]]\n"
+    "                           [--from RUN_DIR] [--dump-every STRAIN] [--frames [--frames-every "
+    "STRAIN] [--size WxH] [--color MODE]]\n"
     "       shearlab run --resume DIR [--threads N] [--force]";
 
 RunOptions parseOptions(const std::vector<std::string>& args) {
@@ -95,6 +98,12 @@ RunOptions parseOptions(const std::vector<std::string>& args) {
         throw BadInput("--size must be WxH with sides in [" + std::to_string(kMinFrameSide) + ", " +
                        std::to_string(kMaxFrameSide) + "], got " + v);
       o.frameOptionsGiven = true;
+    } else if (a == "--dump-every") {
+      const std::string v = value();
+      char* end = nullptr;
+      o.dumpEvery = std::strtod(v.c_str(), &end);
+      if (end == v.c_str() || *end || !(o.dumpEvery > 0) || o.dumpEvery > 1e4)
+        throw BadInput("--dump-every must be a strain in (0, 10000], got " + v);
     } else if (a == "--color") {
       o.frame.color = value();
       o.frameOptionsGiven = true;
@@ -120,6 +129,8 @@ RunOptions parseOptions(const std::vector<std::string>& args) {
                                     : std::string("give either PRESET or --resume DIR\n") + kUsage);
   if (!o.resume.empty() && !o.sets.empty())
     throw BadInput("--set cannot change the scene of a run being resumed");
+  if (!o.resume.empty() && o.dumpEvery > 0)
+    throw BadInput("--dump-every is fixed when a run starts; a resumed run keeps its own");
   if (!o.resume.empty() && !o.from.empty())
     throw BadInput("--from starts a new run from another run's state; a resumed run has its own");
   if (o.frameOptionsGiven && !o.frames)
@@ -194,7 +205,8 @@ void prepareOutputFolder(const std::string& dir, bool resuming, bool force) {
                    dir + ", overwrite it with --force, or choose another --out");
 }
 
-json headerJson(const Scene& scene, const Simulation& sim, const json& startedFrom) {
+json headerJson(const Scene& scene, const Simulation& sim, const json& startedFrom,
+                double dumpEvery) {
   json h;
   h["shearlab_log"] = 1;
   h["version"] = kVersion;
@@ -217,6 +229,9 @@ json headerJson(const Scene& scene, const Simulation& sim, const json& startedFr
                 {"viscosity", "eta0"}};
   h["observables"] = observableDescriptions();
   h["started_from"] = startedFrom;  // null: prepared from scratch
+  // Read back by --resume, which continues the trajectory with the same spacing.
+  h["trajectory"] =
+      dumpEvery > 0 ? json{{"file", "trajectory.xyz"}, {"dump_every", dumpEvery}} : json(nullptr);
   return h;
 }
 
@@ -281,6 +296,8 @@ class Run {
   void stopIfSteady();
   void frameIfDue();
   void finishFrames();
+  void startTrajectory();
+  void trajectoryIfDue();
 
   RunOptions opt_;
   Scene scene_;
@@ -293,6 +310,8 @@ class Run {
   std::unique_ptr<Progress> progress_;
   std::unique_ptr<FrameRecorder> frames_;
   int64_t framesEverySteps_ = 0, nextFrameStep_ = 0;
+  std::optional<TrajectoryWriter> trajectory_;
+  std::optional<TrajectorySchedule> trajectorySchedule_;
   double nextSteadyCheck_ = 0;  // until_steady: strain of the next look at the criterion
 };
 
@@ -308,8 +327,7 @@ SteadyCriteria criteriaOf(const Scene& s) {
 void Run::stopIfSteady() {
   if (!scene_.until_steady || sim_->inPreshear()) return;
   const SteadyCriteria c = criteriaOf(scene_);
-  if (nextSteadyCheck_ == 0)
-    nextSteadyCheck_ = scene_.preshear_strain + c.minBlocks * c.errorBlock;
+  if (nextSteadyCheck_ == 0) nextSteadyCheck_ = scene_.preshear_strain + c.minBlocks * c.errorBlock;
   if (sim_->strain() + 1e-9 < nextSteadyCheck_) return;
   nextSteadyCheck_ = sim_->strain() + c.errorBlock;
   if (!analyseSteadyState(sim_->samples(), c).reached) return;
@@ -379,6 +397,28 @@ void Run::finishFrames() {
   if (frames_) frames_->finish();
 }
 
+bool shearing(const Simulation& sim) {
+  return sim.phase() == Phase::Shear || sim.phase() == Phase::Done;
+}
+
+// --dump-every: frames of DIR/trajectory.xyz; a resumed run first cuts the file back to the
+// frames written up to its checkpoint's step, then continues the same series.
+void Run::startTrajectory() {
+  if (!(opt_.dumpEvery > 0)) return;
+  const std::string file = path("trajectory.xyz");
+  const int64_t step = sim_->state().step;
+  trajectory_.emplace(opt_.resume.empty() ? TrajectoryWriter::create(file)
+                                          : TrajectoryWriter::resume(file, step));
+  trajectorySchedule_.emplace(opt_.dumpEvery, scene_.gammaDot() * scene_.dt(), step,
+                              shearing(*sim_));
+}
+
+void Run::trajectoryIfDue() {
+  if (!trajectory_ || !trajectorySchedule_->due(sim_->state().step, shearing(*sim_))) return;
+  trajectory_->append(*sim_->snapshot());
+  trajectorySchedule_->advance();
+}
+
 void Run::startNew() {
   scene_ = loadPreset(opt_.preset);
   for (const auto& s : opt_.sets) applyOverride(scene_, s);
@@ -388,6 +428,7 @@ void Run::startNew() {
   fs::remove(path("checkpoint.bin"), ec);
   fs::remove(path("summary.json"), ec);
   fs::remove(path("profiles.json"), ec);
+  fs::remove(path("trajectory.xyz"), ec);  // --force over a run with --dump-every
   json startedFrom = nullptr;
   if (opt_.from.empty()) {
     sim_ = std::make_unique<Simulation>(scene_, std::max(1, opt_.threads));
@@ -406,7 +447,7 @@ void Run::startNew() {
                    {"mu_p", source.scene.mu_p}};
   }
   log_.emplace(ObservableLog::create(path("observables.jsonl"),
-                                     headerJson(scene_, *sim_, startedFrom)));
+                                     headerJson(scene_, *sim_, startedFrom, opt_.dumpEvery)));
 }
 
 void Run::resume() {
@@ -418,7 +459,10 @@ void Run::resume() {
   scene_ = saved.scene;
   std::string logHash;
   try {
-    logHash = readObservableLogHeader(path("observables.jsonl")).value("scene_hash", "");
+    const json header = readObservableLogHeader(path("observables.jsonl"));
+    logHash = header.value("scene_hash", "");
+    const json trajectory = header.value("trajectory", json());
+    if (trajectory.is_object()) opt_.dumpEvery = trajectory.value("dump_every", 0.0);
   } catch (const std::exception& e) {
     throw BadInput(std::string("cannot resume: ") + e.what());
   }
@@ -456,8 +500,7 @@ int Run::failNumerical(const std::string& diagnosis) {
 }
 
 int Run::finish() {
-  const SteadyState steady =
-      analyseSteadyState(sim_->samples(), criteriaOf(scene_));
+  const SteadyState steady = analyseSteadyState(sim_->samples(), criteriaOf(scene_));
   RunCost cost;
   cost.wallSeconds = wallSeconds();
   cost.prepSteps = sim_->prepSteps();
@@ -504,7 +547,9 @@ int Run::execute() {
   installStopHandlers();
   progress_ = std::make_unique<Progress>(!opt_.quiet, ::isatty(STDERR_FILENO) != 0);
   startFrames();
+  startTrajectory();
   frameIfDue();  // a run resumed at the start of shear, or one prepared by a checkpoint
+  trajectoryIfDue();
   auto lastCheckpoint = Clock::now();
   int64_t steps = 0;
   while (!sim_->done()) {
@@ -517,6 +562,7 @@ int Run::execute() {
       stopIfSteady();
     }
     frameIfDue();
+    trajectoryIfDue();
     if (const int sig = stopSignal()) {
       finishFrames();
       checkpoint();

@@ -13,8 +13,9 @@ namespace shearlab {
 
 using nlohmann::json;
 
-json sampleToJson(const Sample& s) {
-  json j = json::object();
+nlohmann::ordered_json sampleToJson(const Sample& s) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  j["type"] = "sample";
   for (const auto& [name, v] : s.fields()) {
     if (std::string(name) == "step")
       j[name] = s.step;
@@ -67,7 +68,8 @@ json observableDescriptions() {
       {"Dt_slid", "D_slid / (Omega p gamma_dot)"},
       {"Dt_roll", "D_roll / (Omega p gamma_dot)"},
       {"Dt_cont", "(D_slid + D_roll) / (Omega p gamma_dot); steady state: mu = Dt_visc + Dt_cont"},
-      {"cont_visc_ratio", "D_cont / D_visc: > 1 where contact friction dominates (regime boundary 1)"},
+      {"cont_visc_ratio",
+       "D_cont / D_visc: > 1 where contact friction dominates (regime boundary 1)"},
       {"preshear", "1 while the start-up pre-shear runs (excluded from steady windows)"},
       {"overlap_max", "largest overlap h/D"},
       {"overlap_mean", "mean overlap h/D over contacts"},
@@ -79,11 +81,19 @@ json observableDescriptions() {
   };
 }
 
+nlohmann::ordered_json headerLine(const json& header) {
+  nlohmann::ordered_json line = nlohmann::ordered_json::object();
+  line["type"] = "header";
+  for (const auto& [key, value] : header.items())
+    if (key != "type") line[key] = value;
+  return line;
+}
+
 ObservableLog ObservableLog::create(const std::string& path, const json& header) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND, 0644);
   if (fd < 0) throw std::runtime_error("cannot create '" + path + "': " + std::strerror(errno));
   ObservableLog log(path, fd, 0);
-  log.writeLine(header.dump());
+  log.writeLine(headerLine(header).dump());
   return log;
 }
 
@@ -152,10 +162,15 @@ LogContents readObservableLog(const std::string& path) {
     } catch (const json::parse_error& e) {
       throw std::runtime_error(path + ":" + std::to_string(number) + ": not valid JSON");
     }
-    if (number == 1)
+    // Logs before "type" existed: the first line is the header, every other one a sample.
+    const std::string type = j.is_object() && j.contains("type") && j["type"].is_string()
+                                 ? j["type"].get<std::string>()
+                                 : (number == 1 ? "header" : "sample");
+    if (type == "header")
       out.header = j;
-    else
+    else if (type == "sample")
       out.samples.push_back(sampleFromJson(j));
+    // Other types (events, warnings) carry no sample.
   }
   if (number == 0) throw std::runtime_error(path + ": empty log");
   return out;

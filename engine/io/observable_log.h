@@ -1,6 +1,9 @@
 // observables.jsonl: a header line (scene, resolved parameters, version, scene hash, units)
-// then one JSON object per sample. Each line goes to the file in one write; a write that fails
-// (full disk) is cut back off, so the log is valid line by line whenever a run stops.
+// then one JSON object per sample. Every line starts with "type": "header" or "sample" (later
+// also "event", "warning"), so pandas.read_json(lines=True) can tell them apart; sample keys
+// come in Sample::fields() order (docs/outputs.md). Each line goes to the file in one write; a
+// write that fails (full disk) is cut back off, so the log is valid line by line whenever a run
+// stops.
 #pragma once
 #include <nlohmann/json.hpp>
 #include <string>
@@ -10,7 +13,10 @@
 
 namespace shearlab {
 
-nlohmann::json sampleToJson(const Sample& s);
+// {"type": "sample", "step": ..., then every field of Sample::fields() in that order}.
+nlohmann::ordered_json sampleToJson(const Sample& s);
+// The header as its log line: "type": "header" first, then `header`'s keys.
+nlohmann::ordered_json headerLine(const nlohmann::json& header);
 Sample sampleFromJson(const nlohmann::json& j);
 // Units and meaning of every logged observable.
 nlohmann::json observableDescriptions();
@@ -38,7 +44,8 @@ class ObservableLog {
   int64_t bytes_ = 0;
 };
 
-// Reads a log back: header and samples. Throws std::runtime_error naming the bad line.
+// Reads a log back: header and samples (the layout with "type" and the older one without). Throws
+// std::runtime_error naming the bad line.
 struct LogContents {
   nlohmann::json header;
   std::vector<Sample> samples;

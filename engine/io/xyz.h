@@ -1,16 +1,36 @@
-// Extended XYZ (OVITO, ASE): one frame with the box as Lattice/Origin, x-periodic, and per
-// disk: species (F free, B bottom wall, T top wall), pos, radius, velo, omega, theta, id.
+// Extended XYZ (OVITO, ASE): the box as Lattice/Origin, pbc "T F F" (x-periodic), and per
+// grain: species X (ASE's dummy element, so no grain turns into an element), pos, radius,
+// velo, omega, theta, kind (0 free, 1 bottom wall, 2 top wall) and id.
 #pragma once
+#include <istream>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "../snapshot.h"
 
 namespace shearlab {
 
+// The Properties string shearlab writes.
+extern const char kXyzProperties[];
+
+// One frame as text: count line, comment line (box, Time, Strain, Step, ...), one line per
+// grain. The unit of both final.xyz and a trajectory.
+std::string extendedXyzFrame(const Snapshot& snap);
 void writeExtendedXyz(const std::string& path, const Snapshot& snap);
-// Reads what writeExtendedXyz wrote (contacts are not stored in XYZ: the result has none).
-// Throws std::runtime_error naming the file and line.
+
+// Reads the first frame. Accepts the columns in any order and extra columns (as OVITO or ASE
+// re-write a file): needs pos and radius; velo, omega, theta, kind and id are read when present
+// (id absent: file order). Without a kind column the kind comes from shearlab's older species
+// F / B / T. Contacts are not stored in XYZ: the result has none. Throws std::runtime_error
+// naming the file and line.
 Snapshot readExtendedXyz(const std::string& path);
+// Every frame of a multi-frame file (a trajectory); a torn last frame is an error.
+std::vector<Snapshot> readExtendedXyzFrames(const std::string& path);
+// The next frame from `in` (`name` and `line` for messages; `line` counts lines read so far);
+// nullopt at a clean end of input.
+std::optional<Snapshot> readExtendedXyzFrame(std::istream& in, const std::string& name,
+                                             size_t& line);
 
 // Contacts beside an XYZ file ("i j fn ft nx ny sliding" per line, ids as in the XYZ), so a
 // saved state can be drawn with its sliding and rolling contacts.

@@ -6,6 +6,7 @@
 #include "engine/io/xyz.h"
 #include "golden_scene.h"
 #include "render/png_io.h"
+#include "tests/python_support.h"
 #include "ui/render_command.h"
 
 namespace shearlab {
@@ -40,6 +41,37 @@ TEST_F(RenderCommand, WorksWithoutTheContactsFile) {
   fs::remove(path("final.contacts"));
   EXPECT_EQ(renderCommand({path("final.xyz"), "--out", path("g.png"), "--size", "64x64"}), 0);
   EXPECT_TRUE(fs::exists(path("g.png")));
+}
+
+// A state re-written by ASE, its columns reordered, velocities dropped and a column added (as
+// users' scripts and OVITO do), still renders and keeps every grain's kind and place.
+TEST_F(RenderCommand, DrawsAStateRewrittenByAse) {
+  SHEARLAB_REQUIRE_PYTHON_MODULE("ase");
+  const auto py =
+      python::run(R"(
+import sys
+import numpy as np
+import ase.io
+a = ase.io.read(sys.argv[1])
+a.new_array("extra", np.arange(len(a), dtype=float))
+ase.io.write(sys.argv[2], a, format="extxyz",
+             columns=["symbols", "extra", "kind", "positions", "id", "radius", "theta"])
+)",
+                  dir_.string(), "'" + path("final.xyz") + "' '" + path("ase.xyz") + "'");
+  ASSERT_EQ(py.code, 0) << py.out;
+  const Snapshot original = readExtendedXyz(path("final.xyz"));
+  const Snapshot rewritten = readExtendedXyz(path("ase.xyz"));
+  ASSERT_EQ(rewritten.size(), original.size());
+  for (size_t i = 0; i < original.size(); ++i) {
+    EXPECT_EQ(rewritten.kind[i], original.kind[i]) << i;
+    EXPECT_NEAR(rewritten.x[i], original.x[i], 1e-6) << i;
+    EXPECT_NEAR(rewritten.R[i], original.R[i], 1e-6) << i;
+  }
+  fs::copy_file(path("final.contacts"), path("ase.contacts"));
+  ASSERT_EQ(renderCommand({path("ase.xyz"), "--out", path("ase.png"), "--size", "96x80"}), 0);
+  const RgbaImage image = readPng(path("ase.png"));
+  EXPECT_EQ(image.width, 96);
+  EXPECT_EQ(image.height, 80);
 }
 
 TEST_F(RenderCommand, BadInputExitsWithTwoAndWritesNothing) {
