@@ -244,6 +244,31 @@ TEST(Cli, SigtermCheckpointsAndResumeIsBitIdentical) {
   interruptAndResume(SIGTERM, 143);
 }
 
+// With stderr in a file (a batch job), the first progress line comes as the shear starts and
+// the rate is measured from there: never "93% ... ETA ? ... 0.00e+00 particle-steps/s".
+TEST(Cli, ProgressToAFileStartsWithTheShearAndMeasuresTheRate) {
+  const std::string preset = writePreset("tiny_progress.json", kTiny), out = scratch("progress");
+  fs::remove_all(out);
+  const Result r = run({"run", preset, "--out", out, "--threads", "1"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::vector<std::string> lines;
+  std::istringstream in(r.err);
+  for (std::string line; std::getline(in, line);)
+    if (line.find("%  strain ") != std::string::npos) lines.push_back(line);
+  ASSERT_GE(lines.size(), 2u) << r.err;
+  EXPECT_EQ(lines.front().rfind("shearlab: 0%  strain 0/", 0), 0u) << lines.front();
+  for (const auto& line : lines) {
+    EXPECT_EQ(line.find("0.00e+00"), std::string::npos) << line;
+    EXPECT_EQ(line.find('\r'), std::string::npos) << "no terminal bar in a file: " << line;
+  }
+  const std::string& last = lines.back();
+  EXPECT_EQ(last.rfind("shearlab: 100%  strain 0.6", 0), 0u) << last;
+  const size_t unit = last.find(" particle-steps/s");
+  ASSERT_NE(unit, std::string::npos) << last;
+  const double rate = std::stod(last.substr(last.rfind(' ', unit - 1) + 1));
+  EXPECT_GT(rate, 1e4) << last;
+}
+
 TEST(Cli, ResumeRefusesAFolderOfAnotherScene) {
   const std::string preset = writePreset("tiny3.json", kTiny), out = scratch("mismatch");
   fs::remove_all(out);

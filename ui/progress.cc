@@ -35,11 +35,7 @@ std::string Progress::describe(const Simulation& sim, double elapsed) {
   }
   const double f = sim.shearProgress();
   const auto now = Clock::now();
-  if (!shearTimerStarted_) {
-    shearTimerStarted_ = true;
-    shearStart_ = now;
-    shearStepAtStart_ = sim.state().step;
-  }
+  startShearTimer(sim);
   const double shearSeconds = std::chrono::duration<double>(now - shearStart_).count();
   const double stepsDone = static_cast<double>(sim.state().step - shearStepAtStart_);
   const double rate = shearSeconds > 0 ? stepsDone / shearSeconds : 0;
@@ -52,14 +48,39 @@ std::string Progress::describe(const Simulation& sim, double elapsed) {
   }
   m << static_cast<int>(100 * f) << "%  strain " << sim.strain() << "/" << sim.scene().strain
     << "  ETA " << formatDuration(eta) << "  elapsed " << formatDuration(elapsed);
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "  %.2e particle-steps/s", pps);
-  m << buf;
+  if (stepsDone > 0 && shearSeconds > 0) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "  %.2e particle-steps/s", pps);
+    m << buf;
+  } else {
+    m << "  particle-steps/s ?";  // nothing measured yet: no made-up zero
+  }
   return m.str();
 }
 
+void Progress::startShearTimer(const Simulation& sim) {
+  if (shearTimerStarted_) return;
+  shearTimerStarted_ = true;
+  shearStart_ = Clock::now();
+  shearStepAtStart_ = sim.state().step;
+}
+
 void Progress::update(const Simulation& sim) {
-  if (!enabled_ || (++calls_ & 63) != 0) return;
+  if (!enabled_) return;
+  // The rate is measured from the first shear step, not from the first drawn line (10 s late
+  // when stderr is a file); a file also gets a line as the shear starts.
+  if (!shearTimerStarted_ && sim.phase() == Phase::Shear) {
+    startShearTimer(sim);
+    if (!terminal_) {
+      lastDraw_ = Clock::now();
+      std::fprintf(
+          stderr, "shearlab: %s\n",
+          describe(sim, std::chrono::duration<double>(lastDraw_ - start_).count()).c_str());
+      std::fflush(stderr);
+      return;
+    }
+  }
+  if ((++calls_ & 63) != 0) return;
   const auto now = Clock::now();
   const double since = std::chrono::duration<double>(now - lastDraw_).count();
   if (since < (terminal_ ? 0.25 : 10.0)) return;

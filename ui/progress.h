@@ -18,6 +18,7 @@ class Progress {
 
  private:
   std::string describe(const Simulation& sim, double elapsed);
+  void startShearTimer(const Simulation& sim);
   bool enabled_, terminal_;
   std::chrono::steady_clock::time_point start_, lastDraw_;
   bool shearTimerStarted_ = false;
