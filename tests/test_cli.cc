@@ -244,6 +244,94 @@ TEST(Cli, SigtermCheckpointsAndResumeIsBitIdentical) {
   interruptAndResume(SIGTERM, 143);
 }
 
+// Runs the binary capturing stdout and stderr separately.
+struct Output {
+  int code;
+  std::string out, err;
+};
+Output runCapturing(const std::vector<std::string>& args) {
+  const std::string out = scratch("stdout.txt"), err = scratch("stderr.txt");
+  std::string cmd = kBinary;
+  for (const auto& a : args) cmd += " '" + a + "'";
+  cmd += " > '" + out + "' 2> '" + err + "'";
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+TEST(Cli, EverySubcommandAnswersHelpOnStdoutWithExitZero) {
+  for (const std::string command : {"run", "render", "schema", "analyse"}) {
+    for (const std::string flag : {"--help", "-h"}) {
+      const Output o = runCapturing({command, flag});
+      EXPECT_EQ(o.code, 0) << command << " " << flag << ": " << o.err;
+      EXPECT_EQ(o.out.rfind("usage: shearlab " + command, 0), 0u) << command << "\n" << o.out;
+      EXPECT_NE(o.out.find("-h, --help"), std::string::npos) << command;
+      EXPECT_EQ(o.err, "") << command;
+    }
+    // Help wins over anything else on the line; `shearlab help CMD` is the same text.
+    const Output late = runCapturing({command, "--bogus", "--help"});
+    EXPECT_EQ(late.code, 0) << command;
+    EXPECT_EQ(runCapturing({"help", command}).out, runCapturing({command, "--help"}).out);
+  }
+  // Each subcommand's help lists all of its options.
+  const std::string run = runCapturing({"run", "--help"}).out;
+  for (const char* option :
+       {"--out", "--set", "--resume", "--from", "--threads", "--force", "--quiet", "--dump-every",
+        "--frames", "--frames-every", "--size", "--color"})
+    EXPECT_NE(run.find(option), std::string::npos) << option;
+  const std::string render = runCapturing({"render", "--help"}).out;
+  for (const char* option :
+       {"--out", "--color", "--size", "--arrows", "--range", "--contacts", "nonaffine"})
+    EXPECT_NE(render.find(option), std::string::npos) << option;
+  const Output top = runCapturing({"--help"});
+  EXPECT_EQ(top.code, 0);
+  for (const char* command : {"run", "render", "schema", "analyse", "--dump-every", "--contacts"})
+    EXPECT_NE(top.out.find(command), std::string::npos) << command;
+}
+
+TEST(Cli, UsageErrorsExitTwoAndNameTheOption) {
+  const std::string preset = writePreset("tiny_usage.json", kTiny);
+  struct Case {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {{"run", preset, "--bogus"}, "unknown option --bogus"},
+      {{"run", preset, "--out"}, "--out needs a value"},
+      {{"run", preset, "--threads", "many"}, "--threads must be"},
+      {{"run", preset, "--frames-every", "-1", "--frames"}, "--frames-every must be"},
+      {{"run", preset, "--size", "9x9", "--frames"}, "--size must be"},
+      {{"run", preset, "--force=yes"}, "--force takes no value"},
+      {{"run"}, "missing PRESET"},
+      {{"run", preset, "--resume", scratch("somewhere")}, "give either PRESET or --resume"},
+      {{"render", "--frobnicate"}, "unknown option --frobnicate"},
+      {{"render", "state.xyz"}, "missing --out"},
+      {{"render", "state.xyz", "--out", "x.png", "--range", "0"}, "--range must be"},
+      {{"schema", "--bogus"}, "unknown option --bogus"},
+      {{"schema", "extra"}, "unexpected argument extra"},
+      {{"analyse"}, "missing RUN_DIR"},
+      {{"analyse", "dir", "--bogus"}, "unknown option --bogus"},
+      {{"version", "--bogus"}, "unexpected argument --bogus"},
+      {{"frobnicate"}, "unknown command 'frobnicate'"},
+  };
+  for (const auto& c : cases) {
+    const Output o = runCapturing(c.args);
+    std::string line;
+    for (const auto& a : c.args) line += a + " ";
+    EXPECT_EQ(o.code, 2) << line << o.err;
+    EXPECT_NE(o.err.find(c.message), std::string::npos) << line << "\n" << o.err;
+  }
+  EXPECT_FALSE(fs::exists("runs/tiny_usage")) << "a usage error runs nothing";
+}
+
+TEST(Cli, VersionIsPrinted) {
+  for (const std::string flag : {"--version", "version"}) {
+    const Output o = runCapturing({flag});
+    EXPECT_EQ(o.code, 0);
+    EXPECT_EQ(o.out.rfind("shearlab ", 0), 0u) << o.out;
+    EXPECT_GT(o.out.size(), std::string("shearlab \n").size());
+  }
+}
+
 // With stderr in a file (a batch job), the first progress line comes as the shear starts and
 // the rate is measured from there: never "93% ... ETA ? ... 0.00e+00 particle-steps/s".
 TEST(Cli, ProgressToAFileStartsWithTheShearAndMeasuresTheRate) {

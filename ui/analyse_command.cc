@@ -5,14 +5,13 @@
 #include <exception>
 #include <filesystem>
 
+#include "cli_args.h"
 #include "engine/analysis/steady_state.h"
 #include "engine/io/observable_log.h"
 #include "run_command.h"
 
 namespace shearlab {
 namespace {
-
-const char kUsage[] = "usage: shearlab analyse RUN_DIR [--time-to-steady]";
 
 // Logs written before samples carried gamma_dot and Omega: take them from the header.
 void fillOlderSamples(const nlohmann::json& header, std::vector<Sample>& samples) {
@@ -24,29 +23,7 @@ void fillOlderSamples(const nlohmann::json& header, std::vector<Sample>& samples
   }
 }
 
-}  // namespace
-
-int analyseCommand(const std::vector<std::string>& args) {
-  std::string dir;
-  bool timeToSteady = false;
-  for (const auto& a : args) {
-    if (a == "--help" || a == "-h") {
-      std::puts(kUsage);
-      return kExitOk;
-    }
-    if (a == "--time-to-steady")
-      timeToSteady = true;
-    else if (!a.empty() && a[0] != '-' && dir.empty())
-      dir = a;
-    else {
-      std::fprintf(stderr, "shearlab: unexpected argument %s\n%s\n", a.c_str(), kUsage);
-      return kExitBadInput;
-    }
-  }
-  if (dir.empty()) {
-    std::fprintf(stderr, "shearlab: missing RUN_DIR\n%s\n", kUsage);
-    return kExitBadInput;
-  }
+int analyse(const std::string& dir, bool timeToSteady) {
   LogContents log;
   try {
     log = readObservableLog(dir + "/observables.jsonl");
@@ -90,6 +67,21 @@ int analyseCommand(const std::vector<std::string>& args) {
                   log.samples.back().strain);
   }
   return kExitOk;
+}
+
+}  // namespace
+
+int analyseCommand(const std::vector<std::string>& args) {
+  std::string dir;
+  bool timeToSteady = false;
+  ArgParser parser(
+      "analyse", "shearlab analyse RUN_DIR [--time-to-steady]",
+      "Applies the steady-state criterion to a run's log (RUN_DIR/observables.jsonl):\n"
+      "the window, the drifts, force balance and the estimate of further strain.");
+  parser.positional("RUN_DIR", "a folder written by shearlab run (finished or not)", &dir)
+      .flag("--time-to-steady", "also the first strain at which the criterion is met",
+            &timeToSteady);
+  return runParsed(parser, args, [&] { return analyse(dir, timeToSteady); });
 }
 
 }  // namespace shearlab

@@ -1,4 +1,5 @@
-// shearlab command line: run | analyse | render | schema | version.
+// shearlab command line: run | analyse | render | schema | version. Every subcommand parses
+// its arguments with ArgParser (ui/cli_args.h) and answers --help.
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -13,36 +14,60 @@ namespace {
 const char kHelp[] =
     "shearlab: sheared 2D suspensions of frictional disks\n"
     "\n"
-    "  shearlab run PRESET [--out DIR] [--set key=value]... [--threads N] [--force] [--quiet]\n"
+    "usage: shearlab COMMAND [ARGS]   (shearlab COMMAND --help: every option of COMMAND)\n"
+    "\n"
+    "  run PRESET [--out DIR] [--set key=value]... [--dump-every STRAIN] [--frames] ...\n"
     "      run a preset headless: DIR/observables.jsonl, summary.json, final.xyz, checkpoint.bin\n"
-    "      --frames [--frames-every STRAIN] [--size WxH] [--color MODE]: PNG frames in DIR/frames\n"
-    "      --from RUN_DIR: warm start from another run's final state (same N), pre-shear first\n"
-    "      --set until_steady=true: stop as soon as the steady-state criterion is met\n"
-    "  shearlab run --resume DIR      continue an interrupted run exactly where it stopped\n"
-    "  shearlab analyse RUN_DIR [--time-to-steady]\n"
+    "  run --resume DIR\n"
+    "      continue an interrupted run exactly where it stopped\n"
+    "  analyse RUN_DIR [--time-to-steady]\n"
     "      the steady-state criterion on a run's log: window, drifts, force balance, estimate\n"
-    "  shearlab render STATE.xyz --out FRAME.png [--color MODE] [--size WxH]\n"
+    "  render STATE.xyz --out FRAME.png [--color MODE] [--size WxH] [--arrows] [--range X]\n"
+    "         [--contacts FILE]\n"
     "      one picture of a saved state (its contacts from STATE.contacts if present)\n"
-    "  shearlab schema [--markdown]   every preset field with unit, default and allowed range\n"
-    "  shearlab version\n";
+    "  schema [--markdown]\n"
+    "      every preset field with unit, default and allowed range\n"
+    "  version, --version\n"
+    "      the version\n";
+
+using Command = int (*)(const std::vector<std::string>&);
+
+Command commandNamed(const std::string& name) {
+  if (name == "run") return shearlab::runCommand;
+  if (name == "render") return shearlab::renderCommand;
+  if (name == "analyse" || name == "analyze") return shearlab::analyseCommand;
+  if (name == "schema") return shearlab::schemaCommand;
+  return nullptr;
 }
+}  // namespace
 
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "help" || args[0] == "--help" || args[0] == "-h") {
-    std::fputs(kHelp, args.empty() ? stderr : stdout);
-    return args.empty() ? shearlab::kExitBadInput : 0;
+  if (args.empty()) {
+    std::fputs(kHelp, stderr);
+    return shearlab::kExitBadInput;
   }
   const std::string command = args[0];
   args.erase(args.begin());
-  if (command == "run") return shearlab::runCommand(args);
-  if (command == "render") return shearlab::renderCommand(args);
-  if (command == "analyse" || command == "analyze") return shearlab::analyseCommand(args);
-  if (command == "schema") return shearlab::schemaCommand(args);
-  if (command == "version" || command == "--version") {
+  if (command == "help" || command == "--help" || command == "-h") {
+    // `shearlab help run` is `shearlab run --help`.
+    if (!args.empty()) {
+      if (const Command c = commandNamed(args[0])) return c({"--help"});
+      std::fprintf(stderr, "shearlab: unknown command '%s'\n\n%s", args[0].c_str(), kHelp);
+      return shearlab::kExitBadInput;
+    }
+    std::fputs(kHelp, stdout);
+    return 0;
+  }
+  if (command == "version" || command == "--version" || command == "-V") {
+    if (!args.empty() && args[0] != "--help" && args[0] != "-h") {
+      std::fprintf(stderr, "shearlab version: unexpected argument %s\n", args[0].c_str());
+      return shearlab::kExitBadInput;
+    }
     std::printf("shearlab %s\n", shearlab::kVersion);
     return 0;
   }
+  if (const Command c = commandNamed(command)) return c(args);
   std::fprintf(stderr, "shearlab: unknown command '%s'\n\n%s", command.c_str(), kHelp);
   return shearlab::kExitBadInput;
 }

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "cli_args.h"
 #include "engine/io/observable_log.h"
 #include "engine/io/xyz.h"
 #include "render/headless.h"
@@ -22,72 +23,42 @@ struct BadInput : std::runtime_error {
 struct RenderCommandOptions {
   std::string state, out, contacts;
   FrameSettings frame;
-  bool help = false;
 };
 
-const char kUsage[] =
-    "usage: shearlab render STATE.xyz --out FRAME.png [--color MODE] [--size WxH] [--arrows]\n"
-    "                       [--range X] [--contacts FILE]";
-
-std::string usageWithModes() {
-  return std::string(kUsage) + "\n  --color MODE     colour mode (default contacts):\n" +
-         frameColorModes() +
-         "  --size WxH       pixels (default 1024x1024)\n"
-         "  --arrows         nonaffine: arrows of V - V^a\n"
-         "  --range X        top of the colour bar (default: chosen from the state)\n"
-         "  --contacts FILE  contacts to draw (default: STATE.contacts beside STATE.xyz)\n";
-}
-
-RenderCommandOptions parseOptions(const std::vector<std::string>& args) {
-  RenderCommandOptions o;
-  for (size_t k = 0; k < args.size(); ++k) {
-    const std::string& a = args[k];
-    auto value = [&]() -> std::string {
-      if (k + 1 >= args.size()) throw BadInput(a + " needs a value\n" + kUsage);
-      return args[++k];
-    };
-    if (a == "--help" || a == "-h") {
-      o.help = true;
-    } else if (a == "--out") {
-      o.out = value();
-    } else if (a == "--color" || a == "--colour") {
-      o.frame.color = value();
-    } else if (a == "--size") {
-      const std::string v = value();
-      if (!parseFrameSize(v, o.frame.width, o.frame.height))
-        throw BadInput("--size must be WIDTHxHEIGHT with each side in " +
-                       std::to_string(kMinFrameSide) + ".." + std::to_string(kMaxFrameSide) +
-                       ", got '" + v + "'");
-    } else if (a == "--arrows") {
-      o.frame.arrows = true;
-    } else if (a == "--range") {
-      const std::string v = value();
-      try {
-        size_t used = 0;
-        o.frame.range = std::stod(v, &used);
-        if (used != v.size()) o.frame.range = -1;
-      } catch (...) {
-        o.frame.range = -1;
-      }
-      if (!(o.frame.range > 0) || !std::isfinite(o.frame.range))
-        throw BadInput("--range must be a positive number, got '" + v + "'");
-    } else if (a == "--contacts") {
-      o.contacts = value();
-    } else if (!a.empty() && a[0] == '-') {
-      throw BadInput("unknown option " + a + "\n" + kUsage);
-    } else if (o.state.empty()) {
-      o.state = a;
-    } else {
-      throw BadInput("unexpected argument " + a + "\n" + kUsage);
-    }
-  }
-  if (o.help) return o;
-  if (o.state.empty()) throw BadInput(std::string("missing STATE.xyz\n") + kUsage);
-  if (o.out.empty()) throw BadInput(std::string("missing --out FRAME.png\n") + kUsage);
-  const fs::path folder = fs::path(o.out).parent_path();
-  if (!folder.empty() && !fs::is_directory(folder))
-    throw BadInput("output folder '" + folder.string() + "' does not exist");
-  return o;
+ArgParser renderParser(RenderCommandOptions& o) {
+  ArgParser p(
+      "render",
+      "shearlab render STATE.xyz --out FRAME.png [--color MODE] [--size WxH] [--arrows]\n"
+      "                       [--range X] [--contacts FILE]",
+      "Draws one picture of a saved state (final.xyz, or a file re-written by OVITO or ASE)\n"
+      "off-screen, with its contacts from STATE.contacts when that file exists.");
+  p.positional("STATE.xyz", "the state: extended XYZ with pos and radius columns", &o.state)
+      .option("--out", "FRAME.png", "the picture to write", &o.out, "-o")
+      .option("--color", "MODE", "colour mode (default contacts; the modes are listed below)",
+              &o.frame.color)
+      .option("--colour", "MODE", "same as --color", &o.frame.color)
+      .option("--size", "WxH", "pixels (default 1024x1024)",
+              [&o](const std::string& v) {
+                if (!parseFrameSize(v, o.frame.width, o.frame.height))
+                  throw UsageError("--size must be WIDTHxHEIGHT with each side in " +
+                                   std::to_string(kMinFrameSide) + ".." +
+                                   std::to_string(kMaxFrameSide) + ", got '" + v + "'");
+              })
+      .flag("--arrows", "nonaffine: arrows of V - V^a", &o.frame.arrows)
+      .option("--range", "X", "top of the colour bar (default: chosen from the state)",
+              [&o](const std::string& v) {
+                o.frame.range = parseNumber("--range", v, 1e-300, 1e300, "a positive number");
+              })
+      .option("--contacts", "FILE", "contacts to draw (default: STATE.contacts beside STATE.xyz)",
+              &o.contacts)
+      .check([&o] {
+        if (o.out.empty()) throw UsageError("missing --out FRAME.png");
+        const fs::path folder = fs::path(o.out).parent_path();
+        if (!folder.empty() && !fs::is_directory(folder))
+          throw UsageError("--out: output folder '" + folder.string() + "' does not exist");
+      })
+      .epilog("colour modes (--color):\n" + frameColorModes());
+  return p;
 }
 
 // The saved state with its contacts and, when the run's log sits beside it, the last sample
@@ -124,10 +95,6 @@ Snapshot loadState(const RenderCommandOptions& o) {
 }
 
 int render(const RenderCommandOptions& o) {
-  if (o.help) {
-    std::cout << usageWithModes();
-    return kExitOk;
-  }
   const std::string unavailable = framesUnavailableReason();
   if (!unavailable.empty()) {
     std::cerr << "shearlab: " << unavailable << "\n";
@@ -143,11 +110,9 @@ int render(const RenderCommandOptions& o) {
   return kExitOk;
 }
 
-}  // namespace
-
-int renderCommand(const std::vector<std::string>& args) {
+int renderChecked(const RenderCommandOptions& o) {
   try {
-    return render(parseOptions(args));
+    return render(o);
   } catch (const BadInput& e) {
     std::cerr << "shearlab: " << e.what() << "\n";
     return kExitBadInput;
@@ -158,6 +123,14 @@ int renderCommand(const std::vector<std::string>& args) {
     std::cerr << "shearlab: render failed: " << e.what() << "\n";
     return kExitFailure;
   }
+}
+
+}  // namespace
+
+int renderCommand(const std::vector<std::string>& args) {
+  RenderCommandOptions o;
+  const ArgParser parser = renderParser(o);
+  return runParsed(parser, args, [&] { return renderChecked(o); });
 }
 
 }  // namespace shearlab

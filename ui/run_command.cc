@@ -17,6 +17,7 @@
 #include <optional>
 #include <sstream>
 
+#include "cli_args.h"
 #include "engine/analysis/steady_state.h"
 #include "engine/checkpoint.h"
 #include "engine/guards.h"
@@ -56,92 +57,84 @@ struct RunOptions {
   bool frameOptionsGiven = false;
 };
 
-const char kUsage[] =
-    "usage: shearlab run PRESET [--out DIR] [--set key=value]... [--threads N] [--force] "
-    "[--quiet]\n"
-    "                           [--from RUN_DIR] [--dump-every STRAIN] [--frames [--frames-every "
-    "STRAIN] [--size WxH] [--color MODE]]\n"
-    "       shearlab run --resume DIR [--threads N] [--force]";
-
-RunOptions parseOptions(const std::vector<std::string>& args) {
-  RunOptions o;
-  for (size_t k = 0; k < args.size(); ++k) {
-    const std::string& a = args[k];
-    auto value = [&]() -> std::string {
-      if (k + 1 >= args.size()) throw BadInput(a + " needs a value\n" + kUsage);
-      return args[++k];
-    };
-    if (a == "--out")
-      o.out = value();
-    else if (a == "--set")
-      o.sets.push_back(value());
-    else if (a == "--resume")
-      o.resume = value();
-    else if (a == "--from")
-      o.from = value();
-    else if (a == "--force")
-      o.force = true;
-    else if (a == "--quiet")
-      o.quiet = true;
-    else if (a == "--frames")
-      o.frames = true;
-    else if (a == "--frames-every") {
-      const std::string v = value();
-      char* end = nullptr;
-      o.framesEvery = std::strtod(v.c_str(), &end);
-      if (end == v.c_str() || *end || !(o.framesEvery > 0) || o.framesEvery > 1e4)
-        throw BadInput("--frames-every must be a strain in (0, 10000], got " + v);
-      o.frameOptionsGiven = true;
-    } else if (a == "--size") {
-      const std::string v = value();
-      if (!parseFrameSize(v, o.frame.width, o.frame.height))
-        throw BadInput("--size must be WxH with sides in [" + std::to_string(kMinFrameSide) + ", " +
-                       std::to_string(kMaxFrameSide) + "], got " + v);
-      o.frameOptionsGiven = true;
-    } else if (a == "--dump-every") {
-      const std::string v = value();
-      char* end = nullptr;
-      o.dumpEvery = std::strtod(v.c_str(), &end);
-      if (end == v.c_str() || *end || !(o.dumpEvery > 0) || o.dumpEvery > 1e4)
-        throw BadInput("--dump-every must be a strain in (0, 10000], got " + v);
-    } else if (a == "--color") {
-      o.frame.color = value();
-      o.frameOptionsGiven = true;
-    } else if (a == "--threads") {
-      const std::string v = value();
-      try {
-        o.threads = std::stoi(v);
-      } catch (...) {
-        o.threads = -1;
-      }
-      if (o.threads < 1 || o.threads > 1024)
-        throw BadInput("--threads must be a positive integer, got " + v);
-    } else if (!a.empty() && a[0] == '-') {
-      throw BadInput("unknown option " + a + "\n" + kUsage);
-    } else if (o.preset.empty()) {
-      o.preset = a;
-    } else {
-      throw BadInput("unexpected argument " + a + "\n" + kUsage);
-    }
-  }
-  if (o.resume.empty() == o.preset.empty())
-    throw BadInput(o.resume.empty() ? std::string("missing PRESET\n") + kUsage
-                                    : std::string("give either PRESET or --resume DIR\n") + kUsage);
-  if (!o.resume.empty() && !o.sets.empty())
-    throw BadInput("--set cannot change the scene of a run being resumed");
-  if (!o.resume.empty() && o.dumpEvery > 0)
-    throw BadInput("--dump-every is fixed when a run starts; a resumed run keeps its own");
-  if (!o.resume.empty() && !o.from.empty())
-    throw BadInput("--from starts a new run from another run's state; a resumed run has its own");
-  if (o.frameOptionsGiven && !o.frames)
-    throw BadInput("--frames-every, --size and --color need --frames");
-  if (o.frames) {
-    const std::string problem = checkFrameSettings(o.frame);
-    if (!problem.empty()) throw BadInput("--frames: " + problem);
-  }
-  if (!o.resume.empty()) o.out = o.resume;
-  if (o.out.empty()) o.out = "runs/" + fs::path(o.preset).stem().string();
-  return o;
+// The parser fills `o`; cross-option checks run after parsing, so conflicts are usage errors
+// too (exit 2 with the usage line).
+ArgParser runParser(RunOptions& o) {
+  ArgParser p(
+      "run",
+      "shearlab run PRESET [--out DIR] [--set key=value]... [--threads N] [--force]\n"
+      "                           [--quiet] [--from RUN_DIR] [--dump-every STRAIN]\n"
+      "                           [--frames [--frames-every STRAIN] [--size WxH] "
+      "[--color MODE]]\n"
+      "       shearlab run --resume DIR [--threads N] [--force] [--quiet]",
+      "Runs a preset (a JSON scene, presets/*.json) headless and writes DIR/observables.jsonl,\n"
+      "summary.json, profiles.json, final.xyz, final.contacts and checkpoint.bin.");
+  p.positional("PRESET", "the scene: a preset file (shearlab schema lists its fields)", &o.preset,
+               false)
+      .option("--out", "DIR", "output folder (default runs/NAME of the preset)", &o.out, "-o")
+      .option("--set", "KEY=VALUE", "override a preset field (repeatable)",
+              [&o](const std::string& v) { o.sets.push_back(v); })
+      .option("--resume", "DIR", "continue the interrupted run in DIR exactly where it stopped",
+              &o.resume)
+      .option("--from", "RUN_DIR",
+              "warm start from another run's final state (same N), pre-shear first", &o.from)
+      .option("--threads", "N", "OpenMP threads (default: one per 3000 grains, at most the cores)",
+              [&o](const std::string& v) { o.threads = parseInteger("--threads", v, 1, 1024); })
+      .flag("--force", "overwrite a run in DIR; resume a checkpoint of another version", &o.force)
+      .flag("--quiet", "no progress on stderr", &o.quiet, "-q")
+      .option("--dump-every", "STRAIN",
+              "append a frame to DIR/trajectory.xyz every STRAIN of shear (extended XYZ)",
+              [&o](const std::string& v) {
+                o.dumpEvery = parseNumber("--dump-every", v, 1e-12, 1e4, "a strain in (0, 10000]");
+              })
+      .flag("--frames", "PNG frames in DIR/frames, drawn off-screen", &o.frames)
+      .option("--frames-every", "STRAIN", "strain between frames (default 0.1)",
+              [&o](const std::string& v) {
+                o.framesEvery =
+                    parseNumber("--frames-every", v, 1e-12, 1e4, "a strain in (0, 10000]");
+                o.frameOptionsGiven = true;
+              })
+      .option("--size", "WxH", "frame size in pixels (default 1024x1024)",
+              [&o](const std::string& v) {
+                if (!parseFrameSize(v, o.frame.width, o.frame.height))
+                  throw UsageError("--size must be WxH with sides in [" +
+                                   std::to_string(kMinFrameSide) + ", " +
+                                   std::to_string(kMaxFrameSide) + "], got '" + v + "'");
+                o.frameOptionsGiven = true;
+              })
+      .option("--color", "MODE", "frame colour mode (default contacts; see shearlab render --help)",
+              [&o](const std::string& v) {
+                o.frame.color = v;
+                o.frameOptionsGiven = true;
+              })
+      .check([&o] {
+        if (o.resume.empty() == o.preset.empty())
+          throw UsageError(o.resume.empty() ? "missing PRESET"
+                                            : "give either PRESET or --resume DIR");
+        if (!o.resume.empty() && !o.sets.empty())
+          throw UsageError("--set cannot change the scene of a run being resumed");
+        if (!o.resume.empty() && o.dumpEvery > 0)
+          throw UsageError("--dump-every is fixed when a run starts; a resumed run keeps its own");
+        if (!o.resume.empty() && !o.from.empty())
+          throw UsageError(
+              "--from starts a new run from another run's state; a resumed run has its own");
+        if (o.frameOptionsGiven && !o.frames)
+          throw UsageError("--frames-every, --size and --color need --frames");
+        if (o.frames) {
+          const std::string problem = checkFrameSettings(o.frame);
+          if (!problem.empty()) throw UsageError("--frames: " + problem);
+        }
+        if (!o.resume.empty()) o.out = o.resume;
+        if (o.out.empty()) o.out = "runs/" + fs::path(o.preset).stem().string();
+      })
+      .epilog(
+          "examples:\n"
+          "  shearlab run presets/demo.json --set mu_p=0.1 --set J=0.003\n"
+          "  shearlab run presets/demo.json --dump-every 0.5 --frames --color rotation\n"
+          "  shearlab run --resume runs/demo\n"
+          "exit codes: 0 done, 1 I/O failure, 2 bad input (nothing run), 3 numerical failure,\n"
+          "130 / 143 stopped by SIGINT / SIGTERM (checkpoint written; continue with --resume)\n");
+  return p;
 }
 
 // What this process may allocate: the least of the memory available on the machine, the
@@ -586,9 +579,11 @@ int Run::execute() {
 
 }  // namespace
 
-int runCommand(const std::vector<std::string>& args) {
+namespace {
+
+int runWith(RunOptions o) {
   try {
-    return Run(parseOptions(args)).execute();
+    return Run(std::move(o)).execute();
   } catch (const BadInput& e) {
     std::cerr << "shearlab: " << e.what() << "\n";
     return kExitBadInput;
@@ -602,6 +597,14 @@ int runCommand(const std::vector<std::string>& args) {
     std::cerr << "shearlab: error: " << e.what() << "\n";
     return kExitFailure;
   }
+}
+
+}  // namespace
+
+int runCommand(const std::vector<std::string>& args) {
+  RunOptions o;
+  const ArgParser parser = runParser(o);
+  return runParsed(parser, args, [&] { return runWith(std::move(o)); });
 }
 
 }  // namespace shearlab

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "cli_args.h"
 #include "engine/scene_schema.h"
 #include "run_command.h"
 
@@ -19,12 +20,9 @@ std::string schemaMarkdown() {
   return m.str();
 }
 
-int schemaCommand(const std::vector<std::string>& args) {
-  const bool markdown = !args.empty() && args[0] == "--markdown";
-  if (!args.empty() && !markdown) {
-    std::fprintf(stderr, "usage: shearlab schema [--markdown]\n");
-    return kExitBadInput;
-  }
+namespace {
+
+int printSchema(bool markdown) {
   if (markdown) {
     std::fputs(schemaMarkdown().c_str(), stdout);
     return 0;
@@ -34,6 +32,16 @@ int schemaCommand(const std::vector<std::string>& args) {
                 f.unit.empty() ? "-" : f.unit.c_str(), f.defaultText().c_str(),
                 f.rangeText().c_str(), f.description.c_str());
   return 0;
+}
+
+}  // namespace
+
+int schemaCommand(const std::vector<std::string>& args) {
+  bool markdown = false;
+  ArgParser parser("schema", "shearlab schema [--markdown]",
+                   "Lists every preset field with its unit, default and allowed range.");
+  parser.flag("--markdown", "as the Markdown table of docs/presets.md", &markdown);
+  return runParsed(parser, args, [&] { return printSchema(markdown); });
 }
 
 }  // namespace shearlab

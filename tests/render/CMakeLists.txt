@@ -21,6 +21,7 @@ add_executable(shearlab_render_tests
   test_render_pixels.cc
   test_run_frames.cc
   ${PROJECT_SOURCE_DIR}/ui/render_command.cc
+  ${PROJECT_SOURCE_DIR}/ui/cli_args.cc
 )
 target_link_libraries(shearlab_render_tests PRIVATE
   shearlab_render_test_support shearlab_io GTest::gtest GTest::gtest_main)
