@@ -71,6 +71,7 @@ if(NOT render_missing)
     mode_plain.cc
     mode_support.cc
     periodic_images.cc
+    plot.cc
     png_io.cc
     read_pixels.cc
     renderer.cc

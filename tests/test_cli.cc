@@ -259,7 +259,11 @@ Output runCapturing(const std::vector<std::string>& args) {
 }
 
 TEST(Cli, EverySubcommandAnswersHelpOnStdoutWithExitZero) {
-  for (const std::string command : {"run", "render", "schema", "analyse"}) {
+  std::vector<std::string> commands = {"run", "render", "schema", "analyse"};
+#ifdef SHEARLAB_HAVE_PLOT
+  commands.push_back("plot");
+#endif
+  for (const std::string& command : commands) {
     for (const std::string flag : {"--help", "-h"}) {
       const Output o = runCapturing({command, flag});
       EXPECT_EQ(o.code, 0) << command << " " << flag << ": " << o.err;

@@ -1,4 +1,4 @@
-// shearlab command line: run | analyse | render | schema | version. Every subcommand parses
+// shearlab command line: run | analyse | render | plot | schema | version. Every subcommand parses
 // its arguments with ArgParser (ui/cli_args.h) and answers --help.
 #include <cstdio>
 #include <string>
@@ -6,6 +6,7 @@
 
 #include "analyse_command.h"
 #include "engine/version.h"
+#include "plot_command.h"
 #include "render_command.h"
 #include "run_command.h"
 #include "schema_command.h"
@@ -25,6 +26,8 @@ const char kHelp[] =
     "  render STATE.xyz --out FRAME.png [--color MODE] [--size WxH] [--arrows] [--range X]\n"
     "         [--contacts FILE]\n"
     "      one picture of a saved state (its contacts from STATE.contacts if present)\n"
+    "  plot RUN_DIR [--out FILE.png] [--size WxH]\n"
+    "      mu, phi, J, chi, L and the dissipation split against strain, steady window shaded\n"
     "  schema [--markdown]\n"
     "      every preset field with unit, default and allowed range\n"
     "  version, --version\n"
@@ -37,6 +40,9 @@ Command commandNamed(const std::string& name) {
   if (name == "render") return shearlab::renderCommand;
   if (name == "analyse" || name == "analyze") return shearlab::analyseCommand;
   if (name == "schema") return shearlab::schemaCommand;
+#ifdef SHEARLAB_HAVE_PLOT
+  if (name == "plot") return shearlab::plotCommand;
+#endif
   return nullptr;
 }
 }  // namespace
@@ -68,6 +74,11 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (const Command c = commandNamed(command)) return c(args);
+  if (command == "plot") {
+    std::fputs("shearlab: plot is not built: this shearlab has no renderer (GL, ImGui, libpng)\n",
+               stderr);
+    return shearlab::kExitFailure;
+  }
   std::fprintf(stderr, "shearlab: unknown command '%s'\n\n%s", command.c_str(), kHelp);
   return shearlab::kExitBadInput;
 }

@@ -16,6 +16,7 @@ add_executable(shearlab_render_tests
   test_frame_recorder.cc
   test_golden_images.cc
   test_periodic_images.cc
+  test_plot.cc
   test_png_io.cc
   test_render_command.cc
   test_render_pixels.cc
