@@ -2,6 +2,7 @@
 // window shaded; bad input exits 2.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -28,7 +29,9 @@ class Plot : public ::testing::Test {
  protected:
   // A run folder with a made-up log of 3 strains and a summary whose window is [1, 2].
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / "shearlab_render_tests" / "plot";
+    // One folder per test process: ctest runs the tests of this fixture in parallel.
+    dir_ =
+        fs::temp_directory_path() / "shearlab_render_tests" / ("plot_" + std::to_string(getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_ / "run");
     ObservableLog log = ObservableLog::create(run("observables.jsonl"),

@@ -1,5 +1,6 @@
 // `shearlab render`: exit codes and the picture it writes.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 
@@ -17,7 +18,9 @@ namespace fs = std::filesystem;
 class RenderCommand : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / "shearlab_render_tests" / "command";
+    // One folder per test process: ctest runs the tests of this fixture in parallel.
+    dir_ = fs::temp_directory_path() / "shearlab_render_tests" /
+           ("command_" + std::to_string(getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     const Snapshot s = testing::goldenSnapshot();
