@@ -184,22 +184,41 @@ RgbaImage drawPlot(const PlotSpec& spec) {
                kInk, scale);
       }
     }
-    for (const auto& m : p.marks) {
-      if (!std::isfinite(m.y)) continue;
-      c.line(left, py(m.y), left + plotW, py(m.y), m.color, 1.5 * scale, 6 * scale);
-      const int w = Canvas::textWidth(m.label, scale);
-      c.text(left + plotW - w - 4 * scale, static_cast<int>(py(m.y)) - lineH, m.label, m.color,
-             scale);
-    }
+    for (const auto& m : p.marks)
+      if (std::isfinite(m.y))
+        c.line(left, py(m.y), left + plotW, py(m.y), m.color, 1.5 * scale, 6 * scale);
     for (const auto& s : p.series)
       for (size_t i = 1; i < s.x.size() && i < s.y.size(); ++i)
         if (std::isfinite(s.y[i - 1]) && std::isfinite(s.y[i]))
           c.line(px(s.x[i - 1]), py(s.y[i - 1]), px(s.x[i]), py(s.y[i]), s.color, 1.5 * scale);
+    // Labels of the marks above their lines, on a light box over the data, moved apart when
+    // two means are close.
+    std::vector<int> used;
+    for (const auto& m : p.marks) {
+      if (!std::isfinite(m.y)) continue;
+      int labelTop = static_cast<int>(py(m.y)) - lineH;
+      for (int tries = 0, moved = 1; moved && tries < 2 * static_cast<int>(p.marks.size());
+           ++tries) {
+        moved = 0;
+        for (const int u : used)
+          if (std::abs(labelTop - u) < lineH) {
+            labelTop = labelTop - lineH >= y0 ? u - lineH : u + lineH;
+            moved = 1;
+          }
+      }
+      used.push_back(labelTop);
+      const int w = Canvas::textWidth(m.label, scale);
+      c.fill(left + plotW - w - 6 * scale, labelTop - scale, left + plotW - 2 * scale,
+             labelTop + lineH - 2 * scale, Rgba::hex(0xffffff, 200));
+      c.text(left + plotW - w - 4 * scale, labelTop, m.label, m.color, scale);
+    }
     // Frame, then the title and the names of several series as a legend.
     c.line(left, y0, left + plotW, y0, kInk, 1);
     c.line(left, y1, left + plotW, y1, kInk, 1);
     c.line(left, y0, left, y1, kInk, 1);
     c.line(left + plotW, y0, left + plotW, y1, kInk, 1);
+    c.fill(left + 2 * scale, y0 + 2 * scale, left + 10 * scale + Canvas::textWidth(p.title, scale),
+           y0 + 4 * scale + lineH, Rgba::hex(0xffffff, 200));
     int at = left + 6 * scale + c.text(left + 6 * scale, y0 + 4 * scale, p.title, kInk, scale);
     if (p.series.size() > 1)
       for (const auto& s : p.series) {
