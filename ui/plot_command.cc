@@ -51,7 +51,7 @@ PlotSpec plotSpec(const LogContents& log, const json& summary, const PlotOptions
   spec.title = log.header.value("scene", std::string("run")) +
                ":  N = " + formatted("%.0f", par.value("N", NAN)) +
                ",  mu_p = " + formatted("%g", par.value("mu_p", NAN)) +
-               ",  J = " + formatted("%g", par.value("J", NAN)) + "   (" + o.dir + ")";
+               ",  J = " + formatted("%g", par.value("J", NAN));
   auto column = [&](const char* name) {
     PlotSeries s;
     s.name = name;
@@ -93,10 +93,10 @@ PlotSpec plotSpec(const LogContents& log, const json& summary, const PlotOptions
     const json& st = summary["steady_state"];
     spec.shadeLo = st.value("start_strain", NAN);
     spec.shadeHi = st.value("end_strain", NAN);
-    spec.shadeLabel = "window of the means, strain " + formatted("%.4g", spec.shadeLo) + " to " +
-                      formatted("%.4g", spec.shadeHi) +
-                      (st.value("reached", false) ? " (steady state)"
-                                                  : " (not a steady state: see summary.json)");
+    spec.shadeLabel =
+        "window of the means, strain " + formatted("%.4g", spec.shadeLo) + " to " +
+        formatted("%.4g", spec.shadeHi) +
+        (st.value("reached", false) ? " (steady state)" : " (not steady: see summary.json)");
   } else {
     spec.shadeLabel = "no summary.json yet: no steady window";
   }
