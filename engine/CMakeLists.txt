@@ -27,6 +27,7 @@ add_library(shearlab_io STATIC
   io/preset.cc
   io/profiles_json.cc
   io/summary.cc
+  io/trajectory.cc
   io/xyz.cc
 )
 target_link_libraries(shearlab_io PUBLIC shearlab_engine nlohmann_json::nlohmann_json)
@@ -34,6 +35,8 @@ target_link_libraries(shearlab_io PUBLIC shearlab_engine nlohmann_json::nlohmann
 # shearlab_run: one run in its folder (simulation, guards, log with events, checkpoints, frames,
 # final files), driven by `shearlab run` and by the interactive engine thread alike.
 add_library(shearlab_run STATIC
+  run/engine_thread.cc
   run/run.cc
 )
-target_link_libraries(shearlab_run PUBLIC shearlab_io)
+find_package(Threads REQUIRED)
+target_link_libraries(shearlab_run PUBLIC shearlab_io Threads::Threads)

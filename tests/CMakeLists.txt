@@ -6,12 +6,14 @@ add_executable(shearlab_tests
   test_contacts.cc
   test_determinism.cc
   test_energy.cc
+  test_engine_thread.cc
   test_faults.cc
   test_fuzz.cc
   test_gap_profiles.cc
   test_guards.cc
   test_hard_cases.cc
   test_neighbors.cc
+  test_outputs.cc
   test_presets.cc
   test_shipped_presets.cc
   test_regression.cc

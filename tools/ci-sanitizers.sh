@@ -18,8 +18,9 @@ targets=(--target shearlab shearlab_tests shearlab_regression_reference)
 asan_dir=${ASAN_DIR:-build-asan}
 tsan_dir=${TSAN_DIR:-build-tsan}
 
-# Threaded code: the force kernel and integrator on 2 threads, in-process and in the binary.
-TSAN_FILTER='Determinism.ThreadCountDoesNotChangeTheResult:Regression.*:Cli.SigintCheckpointsAndResumeIsBitIdentical'
+# Threaded code: the force kernel and integrator on 2 threads, in-process and in the binary;
+# the engine thread with its command queue and snapshots.
+TSAN_FILTER='Determinism.ThreadCountDoesNotChangeTheResult:Regression.*:Cli.SigintCheckpointsAndResumeIsBitIdentical:EngineThread.*'
 
 run_asan() {
   echo "== AddressSanitizer + UndefinedBehaviorSanitizer"

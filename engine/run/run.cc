@@ -25,8 +25,7 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 double nowSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 // What this process may allocate: the least of the memory available on the machine, the
@@ -75,11 +74,13 @@ void prepareOutputFolder(const std::string& dir, bool resuming, bool force) {
   fs::remove(probe, ec);
   if (!resuming && !force &&
       (fs::exists(dir + "/observables.jsonl") || fs::exists(dir + "/checkpoint.bin")))
-    throw RunInputError("output folder '" + dir + "' already holds a run: resume it with --resume " +
-                        dir + ", overwrite it with --force, or choose another --out");
+    throw RunInputError("output folder '" + dir +
+                        "' already holds a run: resume it with --resume " + dir +
+                        ", overwrite it with --force, or choose another --out");
 }
 
-json headerJson(const Scene& scene, const Simulation& sim, const json& startedFrom) {
+json headerJson(const Scene& scene, const Simulation& sim, const json& startedFrom,
+                double dumpEvery) {
   json h;
   h["shearlab_log"] = 1;
   h["version"] = kVersion;
@@ -102,6 +103,9 @@ json headerJson(const Scene& scene, const Simulation& sim, const json& startedFr
                 {"viscosity", "eta0"}};
   h["observables"] = observableDescriptions();
   h["started_from"] = startedFrom;  // null: prepared from scratch
+  // Read back by a resume, which continues the trajectory with the same spacing.
+  h["trajectory"] =
+      dumpEvery > 0 ? json{{"file", "trajectory.xyz"}, {"dump_every", dumpEvery}} : json(nullptr);
   return h;
 }
 
@@ -202,7 +206,7 @@ std::unique_ptr<Run> Run::create(const Scene& scene, const RunStart& start) {
   std::unique_ptr<Run> run(new Run);
   run->folder_ = start.folder;
   std::error_code ec;
-  for (const char* stale : {"checkpoint.bin", "summary.json", "profiles.json"})
+  for (const char* stale : {"checkpoint.bin", "summary.json", "profiles.json", "trajectory.xyz"})
     fs::remove(run->path(stale), ec);
   const int threads = std::max(1, start.threads);
   json startedFrom = nullptr;
@@ -225,9 +229,10 @@ std::unique_ptr<Run> Run::create(const Scene& scene, const RunStart& start) {
   if (start.threads == 0)
     run->sim_->setThreads(
         recommendedThreads(run->sim_->state().p.size(), std::max(1, omp_get_max_threads())));
-  run->log_.emplace(ObservableLog::create(run->path("observables.jsonl"),
-                                          headerJson(scene, *run->sim_, startedFrom)));
+  run->log_.emplace(ObservableLog::create(
+      run->path("observables.jsonl"), headerJson(scene, *run->sim_, startedFrom, start.dumpEvery)));
   run->startedAt_ = run->lastCheckpointAt_ = nowSeconds();
+  run->startTrajectory(start.dumpEvery, false);
   return run;
 }
 
@@ -241,8 +246,11 @@ std::unique_ptr<Run> Run::resume(const std::string& folder, bool force, int thre
   run->folder_ = folder;
   const std::string logPath = run->path("observables.jsonl");
   std::string logHash;
+  double dumpEvery = 0;
   try {
-    (void)readObservableLogHeader(logPath);
+    const json header = readObservableLogHeader(logPath);
+    const json trajectory = header.value("trajectory", json());
+    if (trajectory.is_object()) dumpEvery = trajectory.value("dump_every", 0.0);
     logHash = sceneHashAtEndOfLog(logPath, ck.header.logBytes);
   } catch (const std::exception& e) {
     throw RunInputError(std::string("cannot resume: ") + e.what());
@@ -261,6 +269,7 @@ std::unique_ptr<Run> Run::resume(const std::string& folder, bool force, int thre
   run->log_.emplace(ObservableLog::resume(logPath, ck.header.logBytes));
   run->lastCheckpointWhere_ = run->path("checkpoint.bin");
   run->startedAt_ = run->lastCheckpointAt_ = nowSeconds();
+  run->startTrajectory(dumpEvery, true);
   return run;
 }
 
@@ -285,7 +294,9 @@ void Run::checkpoint() {
 RunEvents Run::advance(int64_t maxSteps) {
   RunEvents events;
   for (int64_t k = 0; k < maxSteps && !sim_->done(); ++k) {
+    const bool preparing = sim_->phase() != Phase::Shear && sim_->phase() != Phase::Done;
     sim_->step();
+    if (preparing && sim_->phase() == Phase::Shear) events.shearStarted = true;
     if (auto bad = checkStep(*sim_)) {
       events.failure = *bad;
       return events;
@@ -301,9 +312,11 @@ RunEvents Run::advance(int64_t maxSteps) {
       stopIfSteady(events);
     }
     frameIfDue();
+    trajectoryIfDue();
     if ((++stepsSinceClock_ & 255) == 0 &&
         nowSeconds() - lastCheckpointAt_ > sim_->scene().checkpoint_seconds)
       checkpoint();
+    if (events.shearStarted) break;  // callers see strain 0 (progress, the window)
   }
   events.done = sim_->done();
   return events;
@@ -383,6 +396,29 @@ void Run::frameIfDue() {
   if (sim_->state().step < nextFrameStep_) return;
   frames_->submit(sim_->snapshot());
   nextFrameStep_ += framesEverySteps_;
+}
+
+bool shearing(const Simulation& sim) {
+  return sim.phase() == Phase::Shear || sim.phase() == Phase::Done;
+}
+
+// dump_every: frames of DIR/trajectory.xyz; a resumed run first cuts the file back to the
+// frames written up to its checkpoint's step, then continues the same series.
+void Run::startTrajectory(double dumpEvery, bool resuming) {
+  if (!(dumpEvery > 0)) return;
+  const std::string file = path("trajectory.xyz");
+  const int64_t step = sim_->state().step;
+  trajectory_.emplace(resuming ? TrajectoryWriter::resume(file, step)
+                               : TrajectoryWriter::create(file));
+  const Scene& s = sim_->scene();
+  trajectorySchedule_.emplace(dumpEvery, s.gammaDot() * s.dt(), step, shearing(*sim_));
+  trajectoryIfDue();
+}
+
+void Run::trajectoryIfDue() {
+  if (!trajectory_ || !trajectorySchedule_->due(sim_->state().step, shearing(*sim_))) return;
+  trajectory_->append(*sim_->snapshot());
+  trajectorySchedule_->advance();
 }
 
 void Run::finishFrames() {

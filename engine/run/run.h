@@ -15,6 +15,7 @@
 #include "../analysis/steady_state.h"
 #include "../io/observable_log.h"
 #include "../io/summary.h"
+#include "../io/trajectory.h"
 #include "../scene.h"
 #include "../simulation.h"
 #include "../snapshot.h"
@@ -28,9 +29,10 @@ struct RunInputError : std::runtime_error {
 
 struct RunStart {
   std::string folder;
-  bool force = false;      // overwrite a folder that holds a run
-  int threads = 0;         // 0: as many as the system size makes worthwhile
-  std::string warmFrom;    // another run's folder: start from its last checkpointed state
+  bool force = false;    // overwrite a folder that holds a run
+  int threads = 0;       // 0: as many as the system size makes worthwhile
+  std::string warmFrom;  // another run's folder: start from its last checkpointed state
+  double dumpEvery = 0;  // strain between frames of DIR/trajectory.xyz; 0: none
 };
 
 // Where frames go (the renderer's recorder in the CLI; nothing in tests).
@@ -45,6 +47,7 @@ struct RunEvents {
   int samples = 0;                     // samples taken (and logged) in this call
   std::optional<std::string> failure;  // a guard stopped the run: its diagnosis
   bool steadyReached = false;          // until_steady: the criterion was met, shear ended
+  bool shearStarted = false;           // the preparation ended at this call's last step
   bool done = false;                   // the shear has ended
 };
 
@@ -59,8 +62,8 @@ class Run {
   static std::unique_ptr<Run> resume(const std::string& folder, bool force, int threads);
   ~Run();
 
-  // Steps until `maxSteps` are done, the shear ends, or a guard fails (the log is complete up
-  // to the last sample then). Checkpoints every checkpoint_seconds of wall time.
+  // Steps until `maxSteps` are done, the shear starts or ends, or a guard fails (the log is
+  // complete up to the last sample then). Checkpoints every checkpoint_seconds of wall time.
   RunEvents advance(int64_t maxSteps);
   // A live edit between two steps: validated against the schema (range, and whether it may
   // change while running), applied, and logged as an event line; the checkpoint carries it.
@@ -90,6 +93,8 @@ class Run {
   Run() = default;
   void stopIfSteady(RunEvents& events);
   void frameIfDue();
+  void startTrajectory(double dumpEvery, bool resuming);
+  void trajectoryIfDue();
 
   std::string folder_;
   std::unique_ptr<Simulation> sim_;
@@ -102,6 +107,8 @@ class Run {
   double nextSteadyCheck_ = 0;
   std::unique_ptr<SnapshotSink> frames_;
   int64_t framesEverySteps_ = 0, nextFrameStep_ = 0;
+  std::optional<TrajectoryWriter> trajectory_;
+  std::optional<TrajectorySchedule> trajectorySchedule_;
 };
 
 SteadyCriteria criteriaOf(const Scene& s);

@@ -16,11 +16,13 @@ add_executable(shearlab_render_tests
   test_frame_recorder.cc
   test_golden_images.cc
   test_periodic_images.cc
+  test_plot.cc
   test_png_io.cc
   test_render_command.cc
   test_render_pixels.cc
   test_run_frames.cc
   ${PROJECT_SOURCE_DIR}/ui/render_command.cc
+  ${PROJECT_SOURCE_DIR}/ui/cli_args.cc
 )
 target_link_libraries(shearlab_render_tests PRIVATE
   shearlab_render_test_support shearlab_io GTest::gtest GTest::gtest_main)
