@@ -1,6 +1,7 @@
 # shearlab_engine: the physics, no GL, no JSON; Eigen and OpenMP only.
 add_library(shearlab_engine STATIC
   analysis/gap_profiles.cc
+  analysis/rigidity.cc
   analysis/steady_report.cc
   analysis/steady_state.cc
   boundaries.cc

@@ -13,6 +13,7 @@ add_executable(shearlab_tests
   test_hard_cases.cc
   test_neighbors.cc
   test_presets.cc
+  test_rigidity.cc
   test_shipped_presets.cc
   test_regression.cc
   test_stability.cc
