@@ -61,6 +61,9 @@ constexpr SampleField kSampleFields[] = {
     {"bulk_disks", &Sample::bulk_disks},
     {"bulk_contacts", &Sample::bulk_contacts},
     {"sliding_contacts", &Sample::sliding_contacts},
+    {"rigid_clusters", &Sample::rigid_clusters},
+    {"rigid_largest_share", &Sample::rigid_largest_share},
+    {"rigid_spanning", &Sample::rigid_spanning},
 };
 }  // namespace
 

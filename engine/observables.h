@@ -2,6 +2,7 @@
 // step of the interval since the previous sample; structural and kinematic quantities (phi, L,
 // chi, ...) are taken at the sample's step over the bulk slab (>= bulk_margin from the walls).
 #pragma once
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <utility>
@@ -41,6 +42,12 @@ struct Sample {
   double overlap_max = 0, overlap_mean = 0;
   double omega_mean = 0;  // mean angular velocity of bulk disks
   double contacts = 0, bulk_disks = 0, bulk_contacts = 0, sliding_contacts = 0;
+  // Pebble-game rigid clusters (analysis/rigidity.h), only at samples where the scene's
+  // rigidity_every asks: NaN otherwise. The share is of all free disks (clusters run into the
+  // wall layers, so a bulk-slab share would cut them).
+  double rigid_clusters = NAN;       // clusters with >= 3 free disks
+  double rigid_largest_share = NAN;  // free disks of the largest cluster / free disks
+  double rigid_spanning = NAN;       // 1 if one cluster contains both walls
 
   // Every field by its log name, in log order (the JSONL writer and the averages use this).
   std::vector<std::pair<const char*, double>> fields() const;

@@ -40,8 +40,8 @@ struct Scene {
   SizeDistribution size_distribution = SizeDistribution::Uniform;
   double d_min = 0.8, d_max = 1.2;                // uniform diameters (before normalisation)
   double size_ratio = 1.4, large_fraction = 0.5;  // bidisperse
-  double wall_thickness = 2.0;  // 1 D strips have holes free disks pass through
-  double wall_drag = 1.0;  // eta_w = wall_drag * eta0 c_d * N_topwall
+  double wall_thickness = 2.0;                    // 1 D strips have holes free disks pass through
+  double wall_drag = 1.0;                         // eta_w = wall_drag * eta0 c_d * N_topwall
   double bulk_margin = 3.0;
 
   // Preparation
@@ -55,13 +55,14 @@ struct Scene {
   double preshear_strain = 2.0;
   // Barostat response then: d ln H / d strain = preshear_rate (p_top - p) / p.
   double preshear_rate = 0.25;
-  bool until_steady = false;   // stop as soon as the steady-state criterion is met
+  bool until_steady = false;  // stop as soon as the steady-state criterion is met
 
   // Numerics and sampling
   IntegratorKind integrator = IntegratorKind::OverdampedExplicit;
   BoundaryKind boundary = BoundaryKind::Walls;
   double skin = 0.2;
   double sample_every = 0.05;    // strain between samples
+  double rigidity_every = 0.0;   // strain between pebble-game analyses at samples; 0: off
   double transient_block = 2.0;  // strain per block when detecting the start-up transient
   double error_block = 1.0;      // strain per block for error bars
   double max_overlap = 0.1;      // numerical guard on h / D

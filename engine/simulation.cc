@@ -260,12 +260,30 @@ const Sample& Simulation::takeSample() {
   SampleInputs in{&state_,           &neighbors_, law_.kn,           law_.friction(),
                   scene_.gammaDot(), scene_.dt(), scene_.bulk_margin};
   in.preshear = state_.step <= preshearEndStep_ && preshearEndStep_ > 0;
+  const double previousStrain = samples_.empty() ? 0.0 : samples_.back().strain;
   samples_.push_back(measureSample(in, interval_, minus(exact, contactsAtSample_)));
+  if (rigidityDue(previousStrain)) {
+    const RigidityResult r = analyseRigidity(rigidityInput(state_, neighbors_, law_.friction()));
+    Sample& s = samples_.back();
+    s.rigid_clusters = static_cast<double>(r.clustersWithAtLeast(3));
+    s.rigid_largest_share = r.largestShare();
+    s.rigid_spanning = r.spanning() ? 1.0 : 0.0;
+  }
   profiles_.append(state_.strain, measureGapProfile(in, law_.kt));
   contactsAtSample_ = exact;
   interval_ = IntervalSums{};
   lastSampleStep_ = state_.step;
   return samples_.back();
+}
+
+// Due at the sample nearest each multiple of rigidity_every: sample strains are whole steps, so
+// a multiple may fall a little short of its sample; a quarter interval of slack takes that one.
+// Stateless, so a resumed run analyses the same samples.
+bool Simulation::rigidityDue(double previousStrain) const {
+  const double every = scene_.rigidity_every;
+  if (!(every > 0)) return false;
+  const double slack = 0.25 * scene_.sample_every;
+  return std::floor((state_.strain + slack) / every) > std::floor((previousStrain + slack) / every);
 }
 
 void Simulation::advance(int64_t steps) {
@@ -382,7 +400,7 @@ void Simulation::changeParameters(const Scene& next) {
 // ---- checkpoint state ---------------------------------------------------------------------
 
 namespace {
-constexpr uint32_t kStateFormat = 2;  // 2: Sample gained gamma_dot, Omega, D~, preshear
+constexpr uint32_t kStateFormat = 3;  // 2: Sample gained gamma_dot, Omega, D~, preshear; 3: rigid_*
 
 void putParticles(BinaryWriter& o, const Particles& p) {
   for (auto* a : {&p.x, &p.y, &p.R, &p.vx, &p.vy, &p.w, &p.theta, &p.fx, &p.fy, &p.tq}) o.put(*a);

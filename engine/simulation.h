@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "analysis/gap_profiles.h"
+#include "analysis/rigidity.h"
 #include "binary_io.h"
 #include "boundaries.h"
 #include "contacts.h"
@@ -95,6 +96,7 @@ class Simulation {
   double maxFreeSpeed() const;
   double rmsFreeSpeed() const;
   double maxOverlap() const;
+  bool rigidityDue(double previousStrain) const;
 
   Scene scene_;
   int threads_ = 1;

@@ -9,6 +9,8 @@
 #include <set>
 
 #include "engine/analysis/rigidity.h"
+#include "engine/simulation.h"
+#include "test_support.h"
 
 namespace shearlab {
 namespace {
@@ -357,10 +359,11 @@ std::pair<int, int> checkAgainstRigidityMatrix(int n, double degree, double pRol
   const double smax = s.size() ? s(0) : 1.0;
   int rank = 0;
   for (int q = 0; q < s.size(); ++q) {
-    if (s(q) > 1e-7 * smax)
+    if (s(q) > 1e-7 * smax) {
       ++rank;
-    else
+    } else {
       EXPECT_LT(s(q), 1e-10 * smax) << "no clear gap in the singular values";
+    }
   }
   SCOPED_TRACE("n " + std::to_string(n) + " degree " + std::to_string(degree) + " pebbles " +
                std::to_string(pebbles));
@@ -451,6 +454,47 @@ TEST(Rigidity, RandomFrictionlessNetworksMatchTheRigidityMatrix) {
     }
   EXPECT_GT(rigid, 200);
   EXPECT_GT(floppy, 200);
+}
+
+// ---- in a simulation ------------------------------------------------------------------------
+
+TEST(Rigidity, SampleKeysOnlyWhereTheSceneAsksAndEqualToTheSnapshotAnalysis) {
+  Scene sc = testing::quickScene(150, 0.5, 0.01, 0.4);
+  sc.rigidity_every = 0.1;
+  Simulation sim(sc);
+  sim.finishPreparation();
+  int analysed = 0;
+  while (!sim.done()) {
+    sim.step();
+    if (!sim.sampleDue()) continue;
+    const Sample& s = sim.takeSample();
+    const long k = std::lround(s.strain / sc.sample_every);  // sample number along the shear
+    if (k % 2 != 0) {  // 0.05, 0.15, ...: no multiple of 0.1 crossed
+      EXPECT_TRUE(std::isnan(s.rigid_clusters)) << s.strain;
+      continue;
+    }
+    ++analysed;
+    // The engine analyses its own neighbour list; the renderer the snapshot: same answer.
+    const RigidityResult r = analyseRigidity(rigidityInput(*sim.snapshot()));
+    EXPECT_EQ(s.rigid_clusters, double(r.clustersWithAtLeast(3)));
+    EXPECT_DOUBLE_EQ(s.rigid_largest_share, r.largestShare());
+    EXPECT_EQ(s.rigid_spanning, r.spanning() ? 1.0 : 0.0);
+    EXPECT_EQ(r.freeDisks, 150);
+    EXPECT_EQ(r.independent + r.redundantBars, [&] {
+      int64_t bars = 0;  // every kept contact's bars are either independent or redundant
+      const Snapshot& snap = *sim.snapshot();
+      for (const auto& c : snap.contacts)
+        if (!r.excluded[c.i] && !r.excluded[c.j]) bars += c.sliding ? 1 : 2;
+      return bars;
+    }());
+  }
+  EXPECT_EQ(analysed, 4);
+
+  sc.rigidity_every = 0;  // the default: never
+  Simulation off(sc);
+  off.finishPreparation();
+  off.advance(off.shearSteps());
+  for (const Sample& s : off.samples()) EXPECT_TRUE(std::isnan(s.rigid_spanning));
 }
 
 }  // namespace

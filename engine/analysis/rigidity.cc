@@ -210,8 +210,8 @@ RigidityInput rigidityInput(const Snapshot& s) {
   in.kind = s.kind;
   in.friction = s.mu_p > 0;
   in.contacts.reserve(s.contacts.size());
-  for (const auto& c : s.contacts)
-    if (c.fn > 0) in.contacts.push_back({c.i, c.j, c.sliding});
+  // Every snapshot contact, so indices match Snapshot::contacts (snapshot() lists fn > 0 only).
+  for (const auto& c : s.contacts) in.contacts.push_back({c.i, c.j, c.sliding});
   return in;
 }
 

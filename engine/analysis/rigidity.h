@@ -62,8 +62,8 @@ struct RigidityInput {
   bool friction = true;  // false: the (2,3) game
 };
 
-// From a snapshot (particle ids) or from the engine's state (current particle order); only
-// pairs with fn > 0 are contacts.
+// From a snapshot (particle ids; contacts in Snapshot::contacts order) or from the engine's
+// state (current particle order; pairs with fn > 0).
 RigidityInput rigidityInput(const Snapshot& s);
 RigidityInput rigidityInput(const State& s, const NeighborList& nl, bool friction);
 

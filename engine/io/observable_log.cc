@@ -67,7 +67,8 @@ json observableDescriptions() {
       {"Dt_slid", "D_slid / (Omega p gamma_dot)"},
       {"Dt_roll", "D_roll / (Omega p gamma_dot)"},
       {"Dt_cont", "(D_slid + D_roll) / (Omega p gamma_dot); steady state: mu = Dt_visc + Dt_cont"},
-      {"cont_visc_ratio", "D_cont / D_visc: > 1 where contact friction dominates (regime boundary 1)"},
+      {"cont_visc_ratio",
+       "D_cont / D_visc: > 1 where contact friction dominates (regime boundary 1)"},
       {"preshear", "1 while the start-up pre-shear runs (excluded from steady windows)"},
       {"overlap_max", "largest overlap h/D"},
       {"overlap_mean", "mean overlap h/D over contacts"},
@@ -76,6 +77,10 @@ json observableDescriptions() {
       {"bulk_disks", "disks in the bulk slab"},
       {"bulk_contacts", "contacts in the bulk slab"},
       {"sliding_contacts", "sliding contacts in the bulk slab"},
+      {"rigid_clusters",
+       "pebble-game rigid clusters of >= 3 free disks (null unless rigidity_every)"},
+      {"rigid_largest_share", "free disks in the largest rigid cluster / all free disks"},
+      {"rigid_spanning", "1 if a rigid cluster contains both walls, else 0"},
   };
 }
 
