@@ -69,6 +69,7 @@ if(NOT render_missing)
     mode_contacts.cc
     mode_flow.cc
     mode_plain.cc
+    mode_rigidity.cc
     mode_support.cc
     periodic_images.cc
     png_io.cc

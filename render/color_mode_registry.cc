@@ -24,6 +24,8 @@ struct Registry {
         {"nonaffine", "disk colour |V - V^a| / (gamma_dot D) (viridis)", makeNonaffineMode},
         {"rotation", "disk colour (omega - omega^a) / gamma_dot (diverging)", makeRotationMode},
         {"clusters", "one colour per rolling-contact cluster", makeRollingClustersMode},
+        {"rigidity", "one colour per pebble-game rigid cluster; sliding, overconstrained contacts",
+         makeRigidityMode},
         {"plain", "disks only", makePlainMode},
     };
   }

@@ -1,5 +1,6 @@
-// clusters: one colour per cluster, from any labeler (rolling-contact clusters today, pebble-game
-// rigid clusters later). Neighbouring clusters get different colours where the palette allows.
+// clusters: one colour per cluster, from any labeler (rolling-contact clusters; the pebble-game
+// rigid clusters have their own mode, mode_rigidity.cc). Neighbouring clusters get different
+// colours where the palette allows.
 #include <algorithm>
 
 #include "builtin_modes.h"
@@ -101,7 +102,7 @@ std::unique_ptr<ColorMode> makeRollingClustersMode() {
                           [](const Snapshot& s) { return rollingContactClusters(s, 2); },
                           "rolling-contact clusters",
                           {"free disks joined by rolling (non-sliding) contacts",
-                           "placeholder: pebble-game rigid clusters come later"});
+                           "not rigid clusters: for those, --color rigidity"});
 }
 
 }  // namespace shearlab

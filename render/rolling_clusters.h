@@ -1,5 +1,6 @@
 // Rolling-contact clusters: connected components of the rolling (non-sliding) contacts among
-// free disks. A stand-in for pebble-game rigid clusters, which come later.
+// free disks: the cheap every-frame view. Rigid clusters need constraint counting
+// (engine/analysis/rigidity.h, colour mode `rigidity`).
 #pragma once
 #include <vector>
 

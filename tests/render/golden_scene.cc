@@ -85,6 +85,7 @@ std::vector<GoldenCase> goldenCases() {
       {"golden_nonaffine.png", "nonaffine", true},
       {"golden_rotation.png", "rotation"},
       {"golden_clusters.png", "clusters"},
+      {"golden_rigidity.png", "rigidity"},
       {"golden_plain.png", "plain"},
       {"golden_nonaffine_preparation.png", "nonaffine", false, false},
   };

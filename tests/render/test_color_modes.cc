@@ -1,6 +1,8 @@
 // Colour modes without GL: what colour each disk and contact gets, and what the legend says.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "render/builtin_modes.h"
 #include "render/color_mode_registry.h"
 #include "render/headless.h"
@@ -30,7 +32,7 @@ bool mentions(const Legend& l, const std::string& text) {
 
 TEST(ColorModes, RegistryKnowsTheBuiltInsAndAcceptsNewModes) {
   const auto names = colorModeNames();
-  for (const char* n : {"contacts", "nonaffine", "rotation", "clusters", "plain"})
+  for (const char* n : {"contacts", "nonaffine", "rotation", "clusters", "rigidity", "plain"})
     EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
   EXPECT_EQ(makeColorMode("no-such-mode"), nullptr);
   registerColorMode("test-mode", "for the test", makePlainMode);
@@ -119,7 +121,68 @@ TEST(ColorModes, RollingClustersAreComponentsOfRollingContactsAmongFreeDisks) {
   EXPECT_FALSE(colors.disk[2] == colors.disk[3]) << "touching clusters share a colour";
   EXPECT_EQ(colors.disk[5], palette::kWall);
   EXPECT_TRUE(mentions(colors.legend, "rolling-contact clusters"));
-  EXPECT_TRUE(mentions(colors.legend, "pebble-game"));
+  EXPECT_TRUE(mentions(colors.legend, "--color rigidity"));
+}
+
+// Disks 0, 1, 2 touch pairwise (a triangle); 3, 4, 5 are a chain beside it.
+Snapshot triangleAndChain() {
+  Snapshot s = chain(0.01);
+  s.mu_p = 0.5;
+  s.x[2] = 1.5, s.y[2] = 2 + std::sqrt(0.75);
+  s.contacts = {{0, 1, 1, 0, 1, 0, false},
+                {1, 2, 1, 0, -0.5, 0.87, false},
+                {0, 2, 1, 0, 0.5, 0.87, false},
+                {3, 4, 1, 0, 1, 0, false},
+                {4, 5, 1, 0, 1, 0, false}};
+  return s;
+}
+
+TEST(ColorModes, RigidityColoursTheRigidTriangleAndLeavesTheChainGrey) {
+  Snapshot s = triangleAndChain();
+  const auto mode = makeColorMode("rigidity");
+  ASSERT_NE(mode, nullptr);
+  const FrameColors c = mode->colorize(s, {});
+  EXPECT_EQ(c.disk[0], c.disk[1]);
+  EXPECT_EQ(c.disk[0], c.disk[2]);
+  EXPECT_FALSE(c.disk[0] == palette::kNeutral);
+  for (int i : {3, 4, 5}) EXPECT_EQ(c.disk[i], palette::kNeutral) << i;
+  for (const auto& style : c.contact) EXPECT_EQ(style.width, 0.0) << "no slip, no redundancy";
+  EXPECT_TRUE(mentions(c.legend, "1 of >= 3 disks"));
+  EXPECT_TRUE(mentions(c.legend, "largest: 3 (50%)"));
+  // The chain is pruned (its ends have one contact, then its middle none): no floppy modes left.
+  EXPECT_TRUE(mentions(c.legend, "6 indep. + 0 redundant bars; floppy 0"));
+  const Rgba largest = c.disk[0];
+
+  // One sliding contact unlocks the triangle; the slip is drawn in the sliding colour.
+  s.contacts[1].sliding = true;
+  const FrameColors loose = mode->colorize(s, {});
+  for (int i : {0, 1, 2}) EXPECT_EQ(loose.disk[i], palette::kNeutral) << i;
+  EXPECT_EQ(loose.contact[1].color, palette::kSliding);
+  EXPECT_GT(loose.contact[1].width, 0.0);
+  EXPECT_TRUE(mentions(loose.legend, "0 of >= 3 disks"));
+
+  // Closing the chain onto the triangle with rolling contacts 2-3 and 1-3 (one too many bars:
+  // 3 to a rigid body already) and 3-4, 4-2: one block; the largest keeps its colour.
+  s.contacts[1].sliding = false;
+  s.contacts.push_back({2, 3, 1, 0, 1, 0, false});
+  s.contacts.push_back({1, 3, 1, 0, 1, 0, false});
+  s.contacts.push_back({2, 4, 1, 0, 1, 0, false});
+  const FrameColors merged = mode->colorize(s, {});
+  for (int i : {0, 1, 2, 3, 4}) EXPECT_EQ(merged.disk[i], largest) << i;
+  EXPECT_EQ(merged.disk[5], palette::kNeutral);  // one contact: a rattler
+  int marked = 0;
+  for (const auto& style : merged.contact) marked += style.width > 0;
+  EXPECT_GE(marked, 1) << "the overconstrained contact is not marked";
+  EXPECT_TRUE(mentions(merged.legend, "overconstrained"));
+
+  // Frictionless (every contact "slides"): the (2,3) game, no slip lines.
+  s.mu_p = 0;
+  for (auto& ct : s.contacts) ct.sliding = true;
+  const FrameColors smooth = mode->colorize(s, {});
+  EXPECT_TRUE(mentions(smooth.legend, "(2,3)"));
+  EXPECT_EQ(smooth.disk[0], largest);
+  for (size_t q = 0; q < s.contacts.size(); ++q)
+    EXPECT_FALSE(smooth.contact[q].color == palette::kSliding && smooth.contact[q].width > 0);
 }
 
 TEST(ColorModes, EveryLegendFitsItsBand) {

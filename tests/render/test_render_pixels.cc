@@ -2,6 +2,8 @@
 // and the periodic images at the x seam.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "render/color_mode_registry.h"
 #include "render/colormaps.h"
 #include "render/gl_api.h"
@@ -61,6 +63,33 @@ TEST(RenderPixels, ContactsModeShowsSlidingAndRollingInTheirColours) {
   EXPECT_COLOR(pixelAt(image, l, 2.75, 1.0), palette::kWall);
   // Background between the disks.
   EXPECT_COLOR(pixelAt(image, l, 4.5, 3.0), Rgba::hex(0xffffff));
+}
+
+// Three mutually touching disks; rolling contacts lock them, one sliding contact does not.
+Snapshot triangle(bool oneSliding) {
+  Snapshot s = emptyBox(6);
+  s.mu_p = 0.5;
+  add(s, 2, 2, 0.5);
+  add(s, 3, 2, 0.5);
+  add(s, 2.5, 2 + std::sqrt(0.75), 0.5);
+  s.contacts.push_back({0, 1, 1.0, 0, 1, 0, false});
+  s.contacts.push_back({1, 2, 1.0, 0, -0.5, 0.87, oneSliding});
+  s.contacts.push_back({0, 2, 1.0, 0, 0.5, 0.87, false});
+  return s;
+}
+
+TEST(RenderPixels, RigidityColoursARigidTriangleAndNotAFloppyOne) {
+  OffscreenRenderer r(kSize, kSize);
+  const Snapshot rigid = triangle(false), floppy = triangle(true);
+  const RgbaImage a = r.render(rigid, "rigidity"), b = r.render(floppy, "rigidity");
+  const FrameLayout la = r.layout(rigid), lb = r.layout(floppy);
+  // Inside disk 0, away from contact lines and the rotation tick.
+  EXPECT_COLOR(pixelAt(b, lb, 1.8, 1.85), palette::kNeutral);
+  EXPECT_GT(colorDistance(pixelAt(a, la, 1.8, 1.85), palette::kNeutral), 60);
+  EXPECT_COLOR(pixelAt(a, la, 1.8, 1.85), pixelAt(a, la, 2.5, 2.95));  // one colour per cluster
+  // The slip line between disks 1 and 2 is drawn only in the floppy one.
+  EXPECT_COLOR(pixelAt(b, lb, 2.75, 2 + std::sqrt(0.75) / 2), palette::kSliding);
+  EXPECT_GT(colorDistance(pixelAt(a, la, 2.75, 2 + std::sqrt(0.75) / 2), palette::kSliding), 60);
 }
 
 TEST(RenderPixels, DiskCentresCarryTheModeColour) {
