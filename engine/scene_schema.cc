@@ -141,10 +141,12 @@ std::vector<FieldSpec> makeFields() {
              2, false),
       number("sample_every", &Scene::sample_every, "-", "Strain between logged samples.", 0, 1e3,
              true),
-      number("rigidity_every", &Scene::rigidity_every, "-",
-             "Strain between rigid-cluster analyses (the pebble game; log keys rigid_*), made "
-             "at the sample nearest each multiple. 0: off (the keys are null).",
-             0, 1e3),
+      // Not hashed: it adds log keys but changes no trajectory, and every existing scene keeps
+      // its hash (and its regression reference).
+      noHash(number("rigidity_every", &Scene::rigidity_every, "-",
+                    "Strain between rigid-cluster analyses (the pebble game; log keys rigid_*), "
+                    "made at the sample nearest each multiple. 0: off (the keys are null).",
+                    0, 1e3)),
       number("transient_block", &Scene::transient_block, "-",
              "Block length (strain) for detecting the end of the start-up transient.", 0, 1e4,
              true),

@@ -482,8 +482,8 @@ TEST(Rigidity, SampleKeysOnlyWhereTheSceneAsksAndEqualToTheSnapshotAnalysis) {
     EXPECT_EQ(r.freeDisks, 150);
     EXPECT_EQ(r.independent + r.redundantBars, [&] {
       int64_t bars = 0;  // every kept contact's bars are either independent or redundant
-      const Snapshot& snap = *sim.snapshot();
-      for (const auto& c : snap.contacts)
+      const auto snap = sim.snapshot();
+      for (const auto& c : snap->contacts)
         if (!r.excluded[c.i] && !r.excluded[c.j]) bars += c.sliding ? 1 : 2;
       return bars;
     }());
