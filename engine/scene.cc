@@ -42,6 +42,14 @@ std::vector<std::string> checkSceneConsistency(const Scene& s) {
         "fields 'transient_block' and 'sample_every' are inconsistent: a block must hold at "
         "least one sample");
   }
+  // A direct start places the disks at initial_phi: a tiny value asks for an astronomically
+  // large box (initial_phi = 1e-300 crashed the first neighbour rebuild).
+  if (s.preparation == Preparation::Direct && s.initial_phi > 0 && s.initial_phi < 0.05) {
+    std::ostringstream m;
+    m << "field 'initial_phi' (" << s.initial_phi
+      << ") is too loose for a direct start: use 0 (the estimated flow phi) or at least 0.05";
+    fail(m.str());
+  }
   if (s.Lx > 0 && s.Lx < 4.0 * 1.5) {
     fail(
         "field 'Lx' must be at least 6 D (or 0 for automatic): periodic images must not "
