@@ -15,6 +15,7 @@ add_executable(shearlab_tests
   test_neighbors.cc
   test_outputs.cc
   test_presets.cc
+  test_rigidity.cc
   test_shipped_presets.cc
   test_regression.cc
   test_run.cc

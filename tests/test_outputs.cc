@@ -2,6 +2,8 @@
 // by ASE (and shearlab's own reader in any column order), observables.jsonl by pandas.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <nlohmann/json.hpp>
 
 #include "cli_support.h"
@@ -168,8 +170,15 @@ print(json.dumps({"shape": list(df.shape), "columns": list(df.columns),
   ASSERT_EQ(py.code, 0) << py.out;
   const json r = json::parse(py.out);
   const LogContents contents = readObservableLog(log);
+  // The documented lines drop columns that are null in every sample (rigid_* when the
+  // rigidity analysis is off).
   std::vector<std::string> columns = {"type"};
-  for (const auto& [name, unused] : Sample{}.fields()) columns.push_back(name);
+  const auto names = Sample{}.fields();
+  for (size_t c = 0; c < names.size(); ++c) {
+    bool any = false;
+    for (const Sample& smp : contents.samples) any = any || std::isfinite(smp.fields()[c].second);
+    if (any) columns.push_back(names[c].first);
+  }
   EXPECT_EQ(r["shape"][0].get<size_t>(), contents.samples.size());
   EXPECT_EQ(r["columns"].get<std::vector<std::string>>(), columns);
   EXPECT_DOUBLE_EQ(r["strain_last"].get<double>(), contents.samples.back().strain);

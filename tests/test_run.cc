@@ -82,11 +82,13 @@ TEST(Run, AnEditIsLoggedAndAResumedRunContinuesWithIt) {
   // Reference: one run with an edit at step 2000, uninterrupted.
   const std::string ref = scratchFolder("edit_ref"), cut = scratchFolder("edit_cut");
   auto a = startRun(ref);
+  while (a->simulation().phase() != Phase::Shear) a->advance(100000);  // through preparation
   a->advance(2000);
   a->setParameter("mu_p", 1.0, "script");
   while (!a->simulation().done()) a->advance(500);
   // The same, checkpointed right after the edit and resumed in a new Run.
   auto b = startRun(cut);
+  while (b->simulation().phase() != Phase::Shear) b->advance(100000);
   b->advance(2000);
   b->setParameter("mu_p", 1.0, "script");
   b->advance(300);

@@ -78,6 +78,10 @@ json observableDescriptions() {
       {"bulk_disks", "disks in the bulk slab"},
       {"bulk_contacts", "contacts in the bulk slab"},
       {"sliding_contacts", "sliding contacts in the bulk slab"},
+      {"rigid_clusters",
+       "pebble-game rigid clusters of >= 3 free disks (null unless rigidity_every)"},
+      {"rigid_largest_share", "free disks in the largest rigid cluster / all free disks"},
+      {"rigid_spanning", "1 if a rigid cluster contains both walls, else 0"},
   };
 }
 
