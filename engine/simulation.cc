@@ -131,6 +131,7 @@ void Simulation::stepPreparation() {
   maxDisp2_ = last_.maxDisp2;
   ++prepSteps_;
   if (++phaseSteps_ % kPrepCheckEvery != 0) return;
+  estimatePreparationLeft();
 
   // Budget: generous multiples of the time to fall / relax across the box.
   const int64_t budget = 200000 + 50 * static_cast<int64_t>(state_.p.size());
@@ -151,6 +152,7 @@ void Simulation::stepPreparation() {
     rebuildNeighbors();
     phase_ = Phase::Relax;  // gravity off: the pile unloads against the top wall's pressure
     phaseSteps_ = 0;
+    prepWatched_ = 0;
   } else {
     // Relaxed once the overlaps are those of the imposed pressure, or once everything has come
     // to rest (friction can lock some larger overlaps in): speeds below 3% of p D/(eta0 c_d),
@@ -168,6 +170,19 @@ void Simulation::stepPreparation() {
     }
     startShear();
   }
+}
+
+// The quantity the current phase waits on (rms speed while sedimenting, the largest overlap
+// while relaxing) against its target, and from its decay over the last check an estimate of
+// the steps left, for the progress line (exponential decay assumed; none while it grows).
+void Simulation::estimatePreparationLeft() {
+  const bool sedimenting = phase_ == Phase::Sediment;
+  const double now = sedimenting ? rmsFreeSpeed() : maxOverlap();
+  const double target = sedimenting ? 0.01 * settleSpeed_ : 20 * scene_.Delta;
+  prepStepsLeft_ = -1;
+  if (prepWatched_ > now && now > target && target > 0)
+    prepStepsLeft_ = kPrepCheckEvery * std::log(now / target) / std::log(prepWatched_ / now);
+  prepWatched_ = now;
 }
 
 void Simulation::finishPreparation() {
@@ -307,9 +322,12 @@ std::string Simulation::status() const {
     m << "sedimenting: step " << phaseSteps_ << ", rms speed " << rmsFreeSpeed() / settleSpeed_
       << " of free fall (rest below 0.01)";
   else if (phase_ == Phase::Relax)
-    m << "relaxing overlaps: step " << phaseSteps_ << ", max overlap " << maxOverlap();
+    m << "relaxing overlaps: step " << phaseSteps_ << ", max overlap " << maxOverlap()
+      << " (done at " << 20 * scene_.Delta << ")";
   else
     m << "strain " << strain() << " / " << scene_.strain;
+  if ((phase_ == Phase::Sediment || phase_ == Phase::Relax) && prepStepsLeft_ >= 0)
+    m << ", ~" << std::llround(prepStepsLeft_) << " steps left";
   return m.str();
 }
 

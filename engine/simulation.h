@@ -93,6 +93,7 @@ class Simulation {
   void stepShear();
   void startShear();
   void setTopWallDrag();
+  void estimatePreparationLeft();
   void rebuildNeighbors();
   double maxFreeSpeed() const;
   double rmsFreeSpeed() const;
@@ -115,6 +116,8 @@ class Simulation {
   int64_t prepSteps_ = 0;   // all preparation steps
   int64_t phaseSteps_ = 0;  // steps in the current preparation phase
   double settleSpeed_ = 0;
+  double prepWatched_ = 0;     // progress only (not checkpointed): the last check's value
+  double prepStepsLeft_ = -1;  // its estimate of the preparation steps left; < 0: none
   ContactPower contactsLagged_;    // sum of lagged contact powers over the shear
   ContactPower contactsAtSample_;  // exact contact-power total at the last sample
   IntervalSums interval_;
