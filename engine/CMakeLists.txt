@@ -24,6 +24,7 @@ target_compile_definitions(shearlab_engine PUBLIC SHEARLAB_VERSION="${PROJECT_VE
 
 # shearlab_io: presets, logs, summaries and XYZ files (nlohmann-json).
 add_library(shearlab_io STATIC
+  io/append_file.cc
   io/observable_log.cc
   io/preset.cc
   io/profiles_json.cc

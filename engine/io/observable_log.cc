@@ -1,5 +1,7 @@
 #include "observable_log.h"
 
+#include "append_file.h"
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -120,19 +122,7 @@ ObservableLog::~ObservableLog() {
 
 void ObservableLog::writeLine(const std::string& line) {
   const std::string out = line + "\n";
-  size_t done = 0;
-  while (done < out.size()) {
-    const ssize_t w = ::write(fd_, out.data() + done, out.size() - done);
-    if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) {
-      const int error = w < 0 ? errno : ENOSPC;
-      // Cut the partial line back off (best effort): the log stays valid line by line.
-      const int cut = ::ftruncate(fd_, bytes_);
-      (void)cut;
-      throw std::runtime_error("cannot write to '" + path_ + "': " + std::strerror(error));
-    }
-    done += static_cast<size_t>(w);
-  }
+  appendWholeRecord(fd_, bytes_, out, path_);
   bytes_ += static_cast<int64_t>(out.size());
 }
 

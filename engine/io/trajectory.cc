@@ -1,5 +1,7 @@
 #include "trajectory.h"
 
+#include "append_file.h"
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -92,18 +94,7 @@ TrajectoryWriter::~TrajectoryWriter() {
 
 void TrajectoryWriter::append(const Snapshot& snap) {
   const std::string out = extendedXyzFrame(snap);
-  size_t done = 0;
-  while (done < out.size()) {
-    const ssize_t w = ::write(fd_, out.data() + done, out.size() - done);
-    if (w < 0 && errno == EINTR) continue;
-    if (w <= 0) {
-      const int error = w < 0 ? errno : ENOSPC;
-      const int cut = ::ftruncate(fd_, bytes_);  // best effort: no torn frame stays behind
-      (void)cut;
-      throw std::runtime_error("cannot write to '" + path_ + "': " + std::strerror(error));
-    }
-    done += static_cast<size_t>(w);
-  }
+  appendWholeRecord(fd_, bytes_, out, path_);
   bytes_ += static_cast<int64_t>(out.size());
   ++frames_;
 }
