@@ -20,7 +20,10 @@ tsan_dir=${TSAN_DIR:-build-tsan}
 
 # Threaded code: the force kernel and integrator on 2 threads, in-process and in the binary;
 # the engine thread with its command queue and snapshots.
-TSAN_FILTER='Determinism.ThreadCountDoesNotChangeTheResult:Regression.*:Cli.SigintCheckpointsAndResumeIsBitIdentical:EngineThread.*'
+# Not the regression references: they are GCC's numbers, and the start (wall strips settled
+# by 50,000 chaotic steps) carries clang's different rounding far beyond their tolerance; the
+# two-thread force pass is covered by Determinism.ThreadCount (1 vs 2 threads in one binary).
+TSAN_FILTER='Determinism.ThreadCountDoesNotChangeTheResult:Cli.SigintCheckpointsAndResumeIsBitIdentical:EngineThread.*'
 
 run_asan() {
   echo "== AddressSanitizer + UndefinedBehaviorSanitizer"
