@@ -14,19 +14,6 @@
 namespace shearlab {
 namespace {
 
-// Strain at which the run, cut there, first has a steady window (the shear's start counts 0).
-double timeToSteady(const std::vector<Sample>& samples, const SteadyCriteria& c) {
-  std::vector<Sample> head;
-  double cut = c.errorBlock;
-  for (const Sample& s : samples) {
-    head.push_back(s);
-    if (s.strain + 1e-9 < cut) continue;
-    cut += c.errorBlock;
-    if (analyseSteadyState(head, c).reached) return s.strain;
-  }
-  return INFINITY;
-}
-
 Scene scene(double J, double strain) {
   Scene s = testing::quickScene(300, 0.5, J, strain);
   s.transient_block = 1.0;
@@ -50,7 +37,8 @@ TEST(WarmStart, ReachesTheSteadyStateSoonerThanAFreshStart) {
   Simulation fresh(pile);
   for (Simulation* sim : {&warm, &fresh})
     while (!sim->done()) sim->advance(100000);
-  const double tWarm = timeToSteady(warm.samples(), c), tFresh = timeToSteady(fresh.samples(), c);
+  const double tWarm = strainWhenFirstSteady(warm.samples(), c),
+               tFresh = strainWhenFirstSteady(fresh.samples(), c);
   std::printf("time to steady at J = 0.03: warm start %g, from the pile %g strain\n", tWarm,
               tFresh);
   EXPECT_LT(tWarm, tFresh);

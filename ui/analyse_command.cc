@@ -45,19 +45,8 @@ int analyse(const std::string& dir, bool timeToSteady) {
               log.samples.back().strain);
   for (const auto& line : steadyStateReport(st)) std::printf("  %s\n", line.c_str());
   if (timeToSteady) {
-    // The run cut at every error block: the first cut whose window is a state point.
-    std::vector<Sample> head;
-    double cut = c.errorBlock, found = -1;
-    for (const Sample& s : log.samples) {
-      head.push_back(s);
-      if (s.strain + 1e-9 < cut) continue;
-      cut += c.errorBlock;
-      if (analyseSteadyState(head, c).reached) {
-        found = s.strain;
-        break;
-      }
-    }
-    if (found >= 0)
+    const double found = strainWhenFirstSteady(log.samples, c);
+    if (std::isfinite(found))
       std::printf(
           "  time to steady: the criterion is first met when the run stops at strain "
           "%.4g\n",

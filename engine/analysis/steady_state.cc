@@ -594,4 +594,16 @@ SteadyState analyseSteadyState(const std::vector<Sample>& s, double transientBlo
   return analyseSteadyState(s, c);
 }
 
+double strainWhenFirstSteady(const std::vector<Sample>& samples, const SteadyCriteria& c) {
+  std::vector<Sample> head;
+  double cut = c.errorBlock;
+  for (const Sample& s : samples) {
+    head.push_back(s);
+    if (s.strain + 1e-9 < cut) continue;
+    cut += c.errorBlock;
+    if (analyseSteadyState(head, c).reached) return s.strain;
+  }
+  return INFINITY;
+}
+
 }  // namespace shearlab

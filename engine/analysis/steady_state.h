@@ -99,6 +99,10 @@ double detectTransientEnd(const std::vector<Sample>& samples, double block, doub
 // Strain of the last sample taken during the pre-shear; 0 if there is none.
 double preshearEnd(const std::vector<Sample>& samples);
 
+// Time to steady: the strain of the first sample at which the run, cut there (cuts every
+// error block), has a window that passes the criterion; infinity if none does.
+double strainWhenFirstSteady(const std::vector<Sample>& samples, const SteadyCriteria& criteria);
+
 // The lines the CLI prints: whether a state point was reached and from which strain, what
 // drifts, the force balance and the estimate of further strain.
 std::vector<std::string> steadyStateReport(const SteadyState& steady);
