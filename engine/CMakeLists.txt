@@ -15,6 +15,7 @@ add_library(shearlab_engine STATIC
   scene.cc
   scene_schema.cc
   simulation.cc
+  snapshot.cc
   state.cc
   wall_strips.cc
 )
@@ -39,6 +40,7 @@ target_link_libraries(shearlab_io PUBLIC shearlab_engine nlohmann_json::nlohmann
 add_library(shearlab_run STATIC
   run/engine_thread.cc
   run/run.cc
+  run/run_history.cc
 )
 find_package(Threads REQUIRED)
 target_link_libraries(shearlab_run PUBLIC shearlab_io Threads::Threads)

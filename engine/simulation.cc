@@ -373,6 +373,7 @@ std::shared_ptr<const Snapshot> Simulation::snapshot() const {
                                 friction ? pk.sliding != 0 : true});
     }
   if (!samples_.empty()) snap->latest = samples_.back();
+  snap->checksum = snapshotChecksum(*snap);
   return snap;
 }
 

@@ -32,7 +32,11 @@ struct Snapshot {
   std::vector<uint8_t> kind;
   std::vector<SnapshotContact> contacts;
   std::optional<Sample> latest;
+  uint64_t checksum = 0;  // snapshotChecksum() when published: a reader can tell it is whole
   size_t size() const { return x.size(); }
 };
+
+// FNV-1a over the step, the box and every per-disk and per-contact array.
+uint64_t snapshotChecksum(const Snapshot& s);
 
 }  // namespace shearlab

@@ -129,6 +129,7 @@ TEST(EngineThread, ReadersAlwaysSeeWholeSnapshots) {
   for (int k = 0; k < 200 && !engine.status().done; ++k) {
     const auto s = engine.latest();
     ASSERT_TRUE(whole(*s));
+    ASSERT_EQ(s->checksum, snapshotChecksum(*s)) << "a snapshot changed after it was published";
     ++seen;
   }
   EXPECT_GT(seen, 0);
@@ -148,7 +149,20 @@ TEST(Script, LinesParseIntoCommandsAndBadLinesAreNamed) {
   EXPECT_EQ(c->source, "script");
   EXPECT_FALSE(parseScriptLine("wait 0.5", wait));
   EXPECT_EQ(wait, 0.5);
-  for (const char* bad : {"step", "step -1", "step 1.5", "jump 3", "set mu_p", "pause now"}) {
+  c = parseScriptLine("rewind 2", wait);
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->kind, EngineCommand::Kind::Rewind);
+  EXPECT_EQ(c->steps, 2);
+  c = parseScriptLine("branch runs/b", wait);
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->kind, EngineCommand::Kind::Branch);
+  EXPECT_EQ(c->path, "runs/b");
+  c = parseScriptLine("keep 4 0.25", wait);
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->steps, 4);
+  EXPECT_EQ(c->value, 0.25);
+  for (const char* bad : {"step", "step -1", "step 1.5", "jump 3", "set mu_p", "pause now",
+                          "rewind", "branch", "keep 3 0", "load", "reset now"}) {
     try {
       parseScriptLine(bad, wait);
       ADD_FAILURE() << "accepted '" << bad << "'";
@@ -156,6 +170,128 @@ TEST(Script, LinesParseIntoCommandsAndBadLinesAreNamed) {
       EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
     }
   }
+}
+
+EngineCommand setCommand(const std::string& field, nlohmann::json value) {
+  EngineCommand c = command(EngineCommand::Kind::Set);
+  c.field = field;
+  c.value = std::move(value);
+  return c;
+}
+
+// Paused in the shear, a few steps past strain 0.
+void stepIntoShear(EngineThread& engine) {
+  engine.send(command(EngineCommand::Kind::Resume));
+  while (engine.status().step < 5 && !engine.status().done && !engine.status().failure)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  engine.send(command(EngineCommand::Kind::Pause));
+  engine.waitIdle();
+  ASSERT_FALSE(engine.status().failure) << *engine.status().failure;
+}
+
+void stepEditStep(EngineThread& engine) {
+  engine.send(command(EngineCommand::Kind::Step, 40));
+  engine.send(setCommand("mu_p", 1.0));
+  engine.send(command(EngineCommand::Kind::Step, 30));
+  engine.waitIdle();
+}
+
+TEST(EngineThread, RewindThenTheSameCommandsGiveTheSameStateBitForBit) {
+  auto run = tinyRun("rewind", 50.0);
+  const std::string folder = run->folder();
+  EngineThread engine(std::move(run), true);
+  stepIntoShear(engine);
+  EngineCommand keep = command(EngineCommand::Kind::KeepRewind, 3);
+  keep.value = 1000.0;  // the next point: here (strain 0's may stay)
+  engine.send(keep);
+  engine.waitIdle();
+  ASSERT_FALSE(engine.status().rewindPoints.empty());
+  const int64_t pointStep = engine.status().rewindPoints.back().step;
+  EXPECT_EQ(pointStep, engine.status().step);
+
+  stepEditStep(engine);
+  const std::vector<char> first = engine.savedStateForTests();
+  EXPECT_EQ(engine.status().step, pointStep + 70);
+  engine.send(command(EngineCommand::Kind::Rewind, 1));
+  engine.waitIdle();
+  EXPECT_EQ(engine.status().step, pointStep);
+  EXPECT_EQ(engine.latest()->mu_p, 0.5) << "the parameters come back with the state";
+  stepEditStep(engine);
+  EXPECT_TRUE(engine.savedStateForTests() == first) << "the replay differs from the first pass";
+  EXPECT_TRUE(engine.status().lastError.empty()) << engine.status().lastError;
+
+  engine.send(command(EngineCommand::Kind::Checkpoint));
+  engine.waitIdle();
+  const LogContents log = readObservableLog(folder + "/observables.jsonl");
+  ASSERT_EQ(log.events.size(), 2u) << "the first pass's edit was cut off with its samples";
+  EXPECT_EQ(log.events[0].at("event"), "rewind");
+  EXPECT_EQ(log.events[0].at("step"), pointStep);
+  EXPECT_EQ(log.events[1].at("event"), "set");
+  for (size_t k = 1; k < log.samples.size(); ++k)
+    EXPECT_GT(log.samples[k].step, log.samples[k - 1].step) << "samples in order, no repeats";
+  engine.quit();
+  EXPECT_NO_THROW(Run::resume(folder, false, 1)) << "a rewound run resumes";
+}
+
+TEST(EngineThread, BranchContinuesInANewFolderWhoseHeaderNamesItsParent) {
+  auto run = tinyRun("branch_parent", 50.0);
+  const std::string parent = run->folder();
+  const std::string child = parent + "_child";
+  fs::remove_all(child);
+  EngineThread engine(std::move(run), true);
+  stepIntoShear(engine);
+  engine.send(command(EngineCommand::Kind::Step, 20));
+  engine.waitIdle();
+  const EngineStatus before = engine.status();
+  EngineCommand branch = command(EngineCommand::Kind::Branch);
+  branch.path = child;
+  engine.send(branch);
+  engine.send(setCommand("mu_p", 2.0));
+  engine.send(command(EngineCommand::Kind::Step, 20));
+  engine.waitIdle();
+  const EngineStatus after = engine.status();
+  EXPECT_TRUE(after.lastError.empty()) << after.lastError;
+  EXPECT_EQ(after.folder, child);
+  EXPECT_EQ(after.runGeneration, before.runGeneration + 1);
+  EXPECT_EQ(after.step, before.step + 20) << "the branch continues the state, not a new start";
+  engine.send(command(EngineCommand::Kind::Checkpoint));
+  engine.waitIdle();
+  const LogContents log = readObservableLog(child + "/observables.jsonl");
+  EXPECT_EQ(log.header.at("parent").at("run"), fs::absolute(parent).lexically_normal().string());
+  EXPECT_EQ(log.header.at("parent").at("step"), before.step);
+  ASSERT_EQ(log.events.size(), 2u);
+  EXPECT_EQ(log.events[0].at("event"), "branch");
+  EXPECT_EQ(log.events[1].at("new"), 2.0);
+  const LogContents parentLog = readObservableLog(parent + "/observables.jsonl");
+  EXPECT_TRUE(parentLog.events.empty()) << "the branch's edit stays out of the parent's log";
+  EXPECT_GE(log.samples.size(), parentLog.samples.size()) << "the branch holds the history";
+  engine.quit();
+  EXPECT_NO_THROW(Run::resume(child, false, 1));
+  EXPECT_NO_THROW(Run::resume(parent, false, 1));
+}
+
+TEST(EngineThread, FieldsThatNeedARebuildWaitForReset) {
+  auto run = tinyRun("rebuild");
+  const std::string folder = run->folder();
+  EngineThread engine(std::move(run), true);
+  engine.send(setCommand("N", 60));
+  engine.waitIdle();
+  EngineStatus st = engine.status();
+  EXPECT_TRUE(st.lastError.empty()) << st.lastError;
+  ASSERT_EQ(st.waitingForReset, std::vector<std::string>{"N"});
+  EXPECT_EQ(st.scene->N, 120) << "the running scene keeps its disks";
+  engine.send(setCommand("N", -3));
+  engine.waitIdle();
+  EXPECT_NE(engine.status().lastError.find("'N'"), std::string::npos)
+      << "checked at once: " << engine.status().lastError;
+  engine.send(command(EngineCommand::Kind::Reset));
+  engine.waitIdle();
+  st = engine.status();
+  EXPECT_TRUE(st.waitingForReset.empty());
+  EXPECT_EQ(st.scene->N, 60);
+  EXPECT_EQ(st.folder, (fs::path(folder).parent_path() / "tiny").string());
+  EXPECT_TRUE(fs::exists(st.folder + "/observables.jsonl"));
+  EXPECT_TRUE(fs::exists(folder + "/checkpoint.bin")) << "the old run stays resumable";
 }
 
 }  // namespace

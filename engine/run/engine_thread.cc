@@ -1,21 +1,53 @@
 #include "engine_thread.h"
 
 #include <chrono>
+#include <filesystem>
 #include <sstream>
+
+#include "../binary_io.h"
+#include "../io/preset.h"
+#include "../scene_schema.h"
 
 namespace shearlab {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+namespace fs = std::filesystem;
 
 std::string trimmed(const std::string& s) {
   const size_t a = s.find_first_not_of(" \t\r"), b = s.find_last_not_of(" \t\r");
   return a == std::string::npos ? "" : s.substr(a, b - a + 1);
 }
 
+EngineCommand::Kind simpleCommand(const std::string& word, bool& known) {
+  using K = EngineCommand::Kind;
+  known = true;
+  if (word == "pause") return K::Pause;
+  if (word == "resume") return K::Resume;
+  if (word == "checkpoint") return K::Checkpoint;
+  if (word == "reset") return K::Reset;
+  if (word == "quit") return K::Quit;
+  known = false;
+  return K::Pause;
+}
+
+// The fields a scene change touches, by the schema's text of each value.
+std::vector<std::string> changedFields(const Scene& a, const Scene& b) {
+  std::vector<std::string> changed;
+  for (const FieldSpec& f : sceneFields())
+    if (f.valueText(a) != f.valueText(b)) changed.push_back(f.name);
+  return changed;
+}
+
 }  // namespace
 
+const char* engineScriptCommands() {
+  return "pause, resume, step N, speed N, set FIELD VALUE, wait SECONDS, reset, load PRESET, "
+         "rewind K, branch DIR, keep K STRAIN, checkpoint, quit";
+}
+
 std::optional<EngineCommand> parseScriptLine(const std::string& raw, double& waitSeconds) {
+  using K = EngineCommand::Kind;
   waitSeconds = 0;
   const std::string line = trimmed(raw.substr(0, raw.find('#')));
   if (line.empty()) return std::nullopt;
@@ -29,45 +61,56 @@ std::optional<EngineCommand> parseScriptLine(const std::string& raw, double& wai
     if (!(in >> v)) throw RunInputError("'" + line + "': " + word + " needs " + what);
     return v;
   };
+  auto whole = [&](const char* what) {
+    const double n = number(what);
+    if (n < 0 || n != static_cast<double>(static_cast<int64_t>(n)))
+      throw RunInputError("'" + line + "': " + word + " takes a whole number >= 0");
+    return static_cast<int64_t>(n);
+  };
   auto noMore = [&] {
     std::string extra;
     if (in >> extra) throw RunInputError("'" + line + "': unexpected '" + extra + "'");
   };
-  if (word == "pause" || word == "resume" || word == "checkpoint" || word == "quit") {
-    c.kind = word == "pause"        ? EngineCommand::Kind::Pause
-             : word == "resume"     ? EngineCommand::Kind::Resume
-             : word == "checkpoint" ? EngineCommand::Kind::Checkpoint
-                                    : EngineCommand::Kind::Quit;
-  } else if (word == "step" || word == "speed") {
-    const double n = number("a whole number of steps");
-    if (n < 0 || n != static_cast<double>(static_cast<int64_t>(n)))
-      throw RunInputError("'" + line + "': " + word + " takes a whole number >= 0");
-    c.kind = word == "step" ? EngineCommand::Kind::Step : EngineCommand::Kind::Speed;
-    c.steps = static_cast<int64_t>(n);
+  bool simple = false;
+  c.kind = simpleCommand(word, simple);
+  if (simple) {
+  } else if (word == "step" || word == "speed" || word == "rewind") {
+    c.kind = word == "step" ? K::Step : word == "speed" ? K::Speed : K::Rewind;
+    c.steps =
+        whole(word == "rewind" ? "which rewind point (1: the latest)" : "a whole number of steps");
+  } else if (word == "keep") {
+    c.kind = K::KeepRewind;
+    c.steps = whole("how many rewind points to keep");
+    c.value = number("the strain between rewind points");
+    if (!(c.value.get<double>() > 0)) throw RunInputError("'" + line + "': strain must be > 0");
   } else if (word == "wait") {
     waitSeconds = number("a time in seconds");
     if (!(waitSeconds >= 0)) throw RunInputError("'" + line + "': wait takes seconds >= 0");
     noMore();
     return std::nullopt;
+  } else if (word == "load" || word == "branch") {
+    c.kind = word == "load" ? K::Load : K::Branch;
+    if (!(in >> c.path))
+      throw RunInputError("'" + line + "': " + word + " needs " +
+                          (word == "load" ? "a preset file" : "a folder"));
   } else if (word == "set") {
     std::string value;
     if (!(in >> c.field >> value)) throw RunInputError("'" + line + "': use set FIELD VALUE");
-    c.kind = EngineCommand::Kind::Set;
+    c.kind = K::Set;
     c.value = nlohmann::json::parse(value, nullptr, false);
     if (c.value.is_discarded()) c.value = value;  // a bare word is a string, as in --set
   } else {
-    throw RunInputError("'" + line +
-                        "': unknown command (pause, resume, step N, speed N, set FIELD VALUE, "
-                        "wait SECONDS, checkpoint, quit)");
+    throw RunInputError("'" + line + "': unknown command (" + engineScriptCommands() + ")");
   }
   noMore();
   return c;
 }
 
-EngineThread::EngineThread(std::unique_ptr<Run> run, bool startPaused)
-    : run_(std::move(run)), paused_(startPaused) {
+EngineThread::EngineThread(std::unique_ptr<Run> run, bool startPaused, EngineOptions options)
+    : options_(options), paused_(startPaused) {
   status_.paused = startPaused;
-  latest_ = run_->simulation().snapshot();
+  adopt(std::move(run));
+  status_.runGeneration = 0;
   thread_ = std::thread([this] { loop(); });
 }
 
@@ -106,49 +149,181 @@ EngineStatus EngineThread::status() const {
   return status_;
 }
 
+bool EngineThread::idleLocked() const {
+  const bool ended = stopped_ || status_.done || status_.failure;
+  return (queue_.empty() && !busy_ && (status_.pendingSteps == 0 || ended)) || stopped_;
+}
+
 void EngineThread::waitIdle() const {
   std::unique_lock<std::mutex> lock(mutex_);
-  idle_.wait(lock, [this] {
-    const bool ended = stopped_ || status_.done || status_.failure;
-    return (queue_.empty() && !busy_ && (status_.pendingSteps == 0 || ended)) || stopped_;
-  });
+  idle_.wait(lock, [this] { return idleLocked(); });
+}
+
+bool EngineThread::idle() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return idleLocked();
+}
+
+std::vector<char> EngineThread::savedStateForTests() const {
+  std::lock_guard<std::mutex> lock(mutex_);  // the engine touches run_ only after taking it
+  BinaryWriter w;
+  run_->simulation().save(w);
+  return w.bytes();
+}
+
+// Engine thread (or the constructor): the new run becomes the current one.
+void EngineThread::adopt(std::unique_ptr<Run> run) {
+  run_ = std::move(run);
+  run_->keepRewindPoints(options_.keepRewind, options_.rewindEvery);
+  finished_ = false;
+  waiting_.reset();
+  auto snap = run_->simulation().snapshot();
+  std::lock_guard<std::mutex> lock(mutex_);
+  latest_ = std::move(snap);
+  status_.done = false;
+  status_.failure.reset();
+  status_.folder = run_->folder();
+  status_.waitingForReset.clear();
+  status_.history = std::make_shared<const std::vector<Sample>>(run_->simulation().samples());
+  ++status_.runGeneration;
+}
+
+std::string EngineThread::nextFolderFor(const std::string& sceneName) const {
+  const fs::path parent = fs::path(run_->folder()).parent_path();
+  for (int k = 1;; ++k) {
+    const fs::path dir = parent / (sceneName + (k == 1 ? "" : "-" + std::to_string(k)));
+    if (!fs::exists(dir / "observables.jsonl") && !fs::exists(dir / "checkpoint.bin"))
+      return dir.string();
+  }
+}
+
+void EngineThread::startNewRun(const Scene& scene, const std::string& folder) {
+  RunStart start;
+  start.folder = folder;
+  start.threads = options_.threads;
+  start.dumpEvery = options_.dumpEvery;
+  auto next = Run::create(scene, start);  // throws before anything of the current run changes
+  run_->checkpoint();                     // the old run stays resumable
+  adopt(std::move(next));
 }
 
 void EngineThread::publish() {
   auto snap = run_->simulation().snapshot();
   const Simulation& sim = run_->simulation();
+  auto scene = std::make_shared<const Scene>(sim.scene());
+  std::vector<RewindPoint> points = run_->rewindPoints();
   std::lock_guard<std::mutex> lock(mutex_);
   latest_ = std::move(snap);
   status_.step = sim.state().step;
   status_.strain = sim.strain();
   status_.samples = static_cast<int64_t>(sim.samples().size());
   status_.paused = paused_;
+  status_.scene = std::move(scene);
+  status_.rewindPoints = std::move(points);
+  status_.waitingForReset =
+      waiting_ ? changedFields(sim.scene(), *waiting_) : std::vector<std::string>{};
+  const auto& samples = sim.samples();
+  const auto& shown = status_.history;
+  const bool same = shown && shown->size() == samples.size() &&
+                    (samples.empty() || shown->back().step == samples.back().step);
+  if (!same) status_.history = std::make_shared<const std::vector<Sample>>(samples);
 }
 
 void EngineThread::apply(const EngineCommand& c) {
+  using K = EngineCommand::Kind;
+  std::string message;
   try {
     switch (c.kind) {
-      case EngineCommand::Kind::Pause:
+      case K::Pause:
         paused_ = true;
         break;
-      case EngineCommand::Kind::Resume:
+      case K::Resume:
         paused_ = false;
         break;
-      case EngineCommand::Kind::Step:
+      case K::Step:
         pendingSteps_ += c.steps;
         break;
-      case EngineCommand::Kind::Speed:
+      case K::Speed:
         batch_ = c.steps > 0 ? c.steps : 256;
         break;
-      case EngineCommand::Kind::Set:
-        run_->setParameter(c.field, c.value, c.source);
+      case K::Set: {
+        const FieldSpec* f = findField(c.field);
+        if (f && !f->editable) {
+          // Validated now, applied by the next reset.
+          const Scene base = waiting_ ? *waiting_ : run_->scene();
+          Scene next;
+          try {
+            next = sceneFromJson(nlohmann::json{{c.field, c.value}}, "edit of '" + c.field + "'",
+                                 base);
+          } catch (const PresetError& e) {
+            throw RunInputError(e.what());
+          }
+          next.name = base.name;
+          waiting_ = next;
+          message = "'" + c.field + "' needs a new run: applied at reset";
+        } else {
+          run_->setParameter(c.field, c.value, c.source);
+          if (waiting_) {  // keep the waiting scene in step with the live edit
+            Scene next = sceneFromJson(nlohmann::json{{c.field, c.value}}, "edit", *waiting_);
+            next.name = waiting_->name;
+            waiting_ = next;
+          }
+        }
         break;
-      case EngineCommand::Kind::Checkpoint:
+      }
+      case K::Checkpoint:
         run_->checkpoint();
+        message = "checkpoint: " + run_->lastCheckpoint();
         break;
-      case EngineCommand::Kind::Quit:
+      case K::Reset: {
+        const Scene scene = waiting_ ? *waiting_ : run_->scene();
+        startNewRun(scene, nextFolderFor(scene.name));
+        message = "reset: a new run in " + run_->folder();
+        break;
+      }
+      case K::Load: {
+        Scene scene;
+        try {
+          scene = loadPreset(c.path);
+        } catch (const std::exception& e) {
+          throw RunInputError(e.what());
+        }
+        startNewRun(scene, nextFolderFor(scene.name));
+        message = "loaded " + c.path + " into " + run_->folder();
+        break;
+      }
+      case K::Rewind:
+        run_->rewind(static_cast<int>(c.steps));
+        finished_ = false;
+        {
+          std::lock_guard<std::mutex> lock(mutex_);
+          status_.done = false;
+          status_.failure.reset();
+        }
+        message = "rewound to strain " + std::to_string(run_->simulation().strain());
+        break;
+      case K::Branch: {
+        auto child = run_->branch(c.path);
+        run_->checkpoint();
+        const Scene scene = waiting_ ? *waiting_ : Scene{};
+        const bool hadWaiting = waiting_.has_value();
+        adopt(std::move(child));
+        if (hadWaiting) waiting_ = scene;
+        message = "branched into " + run_->folder();
+        break;
+      }
+      case K::KeepRewind:
+        options_.keepRewind = static_cast<int>(c.steps);
+        options_.rewindEvery = c.value.get<double>();
+        run_->keepRewindPoints(options_.keepRewind, options_.rewindEvery);
+        break;
+      case K::Quit:
         quit_ = true;
         break;
+    }
+    if (!message.empty()) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      status_.lastMessage = message;
     }
   } catch (const std::exception& e) {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -158,13 +333,13 @@ void EngineThread::apply(const EngineCommand& c) {
 
 void EngineThread::loop() {
   auto lastPublish = Clock::now();
-  bool finished = false;
   while (true) {
     std::deque<EngineCommand> commands;
+    bool failed;
     {
       std::unique_lock<std::mutex> lock(mutex_);
       const bool stepping = !paused_ || pendingSteps_ > 0;
-      const bool canStep = !finished && !status_.failure;
+      const bool canStep = !finished_ && !status_.failure;
       if (queue_.empty() && !(stepping && canStep))
         wake_.wait_for(lock, std::chrono::milliseconds(50), [this] { return !queue_.empty(); });
       commands.swap(queue_);
@@ -185,7 +360,11 @@ void EngineThread::loop() {
       idle_.notify_all();
     }
     if (quit_) break;
-    if (finished || status_.failure) continue;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      failed = status_.failure.has_value();
+    }
+    if (finished_ || failed) continue;
     // Exactly the steps asked for while paused; batches of `batch_` while running.
     const bool paused = paused_ && pendingSteps_ == 0;
     if (paused) continue;
@@ -199,19 +378,20 @@ void EngineThread::loop() {
       status_.pendingSteps = pendingSteps_;
       if (events.failure) status_.failure = events.failure;
     }
-    if (events.done && !finished) {
+    if (events.done && !finished_) {
       run_->finishFrames();
       run_->finish();
-      finished = true;
+      finished_ = true;
       std::lock_guard<std::mutex> lock(mutex_);
       status_.done = true;
+      status_.lastMessage = "the run ended: " + run_->folder() + "/summary.json";
     }
     double interval;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       interval = snapshotSeconds_;
     }
-    if (finished || events.failure || paused_ ||
+    if (finished_ || events.failure || paused_ ||
         std::chrono::duration<double>(Clock::now() - lastPublish).count() >= interval) {
       publish();
       lastPublish = Clock::now();

@@ -56,6 +56,8 @@ double availableMemoryBytes() {
   return available;
 }
 
+}  // namespace
+
 void prepareOutputFolder(const std::string& dir, bool resuming, bool force) {
   std::error_code ec;
   fs::create_directories(dir, ec);
@@ -78,6 +80,8 @@ void prepareOutputFolder(const std::string& dir, bool resuming, bool force) {
                         "' already holds a run: resume it with --resume " + dir +
                         ", overwrite it with --force, or choose another --out");
 }
+
+namespace {
 
 json headerJson(const Scene& scene, const Simulation& sim, const json& startedFrom,
                 double dumpEvery) {
@@ -313,6 +317,7 @@ RunEvents Run::advance(int64_t maxSteps) {
     }
     frameIfDue();
     trajectoryIfDue();
+    keepIfDue();
     if ((++stepsSinceClock_ & 255) == 0 &&
         nowSeconds() - lastCheckpointAt_ > sim_->scene().checkpoint_seconds)
       checkpoint();
@@ -405,6 +410,7 @@ bool shearing(const Simulation& sim) {
 // dump_every: frames of DIR/trajectory.xyz; a resumed run first cuts the file back to the
 // frames written up to its checkpoint's step, then continues the same series.
 void Run::startTrajectory(double dumpEvery, bool resuming) {
+  trajectoryEvery_ = dumpEvery;
   if (!(dumpEvery > 0)) return;
   const std::string file = path("trajectory.xyz");
   const int64_t step = sim_->state().step;

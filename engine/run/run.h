@@ -51,6 +51,12 @@ struct RunEvents {
   bool done = false;                   // the shear has ended
 };
 
+// A state kept in memory that the run can go back to (the window's rewind).
+struct RewindPoint {
+  int64_t step = 0;  // shear step
+  double strain = 0, time = 0;
+};
+
 struct RunResult {
   SteadyState steady;
   RunCost cost;
@@ -73,6 +79,19 @@ class Run {
   // summary.json, profiles.json, final.xyz, final.contacts and a last checkpoint.
   RunResult finish();
 
+  // Rewind: keep the last `keep` states in memory, one every `everyStrain` of shear (from
+  // strain 0; the current state is kept at once). keep = 0 stops keeping them.
+  void keepRewindPoints(int keep, double everyStrain);
+  std::vector<RewindPoint> rewindPoints() const;  // oldest first
+  // Back to the k-th most recent point (1: the latest): the state, its parameters, the log and
+  // the trajectory as they were then (what followed is cut off), and a "rewind" event line.
+  // Points after it are dropped; it stays, so rewinding twice returns to the same state.
+  void rewind(int k);
+  // A new run in `folder` that continues from this state: its log holds this run's lines so
+  // far under a header naming the parent (run, step, strain, scene hash), then a "branch"
+  // event; it is checkpointed at once. This run is left as it is (not finished).
+  std::unique_ptr<Run> branch(const std::string& folder) const;
+
   // Frames every `everyStrain` of shear strain from the prepared state (strain 0) on; frame k
   // is the state after k frame intervals, so a resumed run continues the series.
   void setFrames(std::unique_ptr<SnapshotSink> sink, double everyStrain);
@@ -80,7 +99,6 @@ class Run {
   void finishFrames();
 
   const Simulation& simulation() const { return *sim_; }
-  Simulation& simulationForThreads() { return *sim_; }
   const Scene& scene() const { return sim_->scene(); }
   const std::string& folder() const { return folder_; }
   std::string path(const char* name) const { return folder_ + "/" + name; }
@@ -109,9 +127,24 @@ class Run {
   int64_t framesEverySteps_ = 0, nextFrameStep_ = 0;
   std::optional<TrajectoryWriter> trajectory_;
   std::optional<TrajectorySchedule> trajectorySchedule_;
+  double trajectoryEvery_ = 0;
+
+  struct KeptState {
+    RewindPoint point;
+    Scene scene;
+    std::vector<char> state;  // Simulation::save
+    int64_t logBytes = 0;
+  };
+  void keepIfDue();
+  std::vector<KeptState> kept_;  // oldest first
+  int keepCount_ = 0;
+  double keepEveryStrain_ = 0, nextKeepStrain_ = 0;
 };
 
 SteadyCriteria criteriaOf(const Scene& s);
+
+// Makes `dir` (a writable folder); refuses one that holds a run unless resuming or forced.
+void prepareOutputFolder(const std::string& dir, bool resuming, bool force);
 
 // What this process may allocate (MemAvailable, cgroup and ulimit -v); refuses a scene that
 // would not fit with a message naming N.
