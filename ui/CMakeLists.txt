@@ -1,7 +1,11 @@
 # The command line: `shearlab run | analyse | render | plot | schema | version`.
-add_library(shearlab_cli STATIC analyse_command.cc cli_args.cc progress.cc render_command.cc
-                                run_command.cc schema_command.cc signals.cc)
-target_link_libraries(shearlab_cli PUBLIC shearlab_run shearlab_headless)
+# Argument parsing and stop signals: shared with the window, which must not link the rest.
+add_library(shearlab_cli_support STATIC cli_args.cc signals.cc)
+target_include_directories(shearlab_cli_support PUBLIC ${PROJECT_SOURCE_DIR})
+
+add_library(shearlab_cli STATIC analyse_command.cc gui_launcher.cc progress.cc render_command.cc replay_command.cc run_command.cc
+                                schema_command.cc)
+target_link_libraries(shearlab_cli PUBLIC shearlab_cli_support shearlab_run shearlab_headless)
 # `plot` draws on the CPU with the renderer's PNG writer and font; it needs no GL context, only
 # the renderer's library (absent when GL or ImGui are missing).
 if(TARGET shearlab_render)
@@ -13,3 +17,5 @@ endif()
 add_executable(shearlab main.cc)
 set_target_properties(shearlab PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(shearlab PRIVATE shearlab_cli)
+
+add_subdirectory(gui)

@@ -6,8 +6,10 @@
 
 #include "analyse_command.h"
 #include "engine/version.h"
+#include "gui_launcher.h"
 #include "plot_command.h"
 #include "render_command.h"
+#include "replay_command.h"
 #include "run_command.h"
 #include "schema_command.h"
 
@@ -26,6 +28,10 @@ const char kHelp[] =
     "  render STATE.xyz --out FRAME.png [--color MODE] [--size WxH] [--arrows] [--range X]\n"
     "         [--contacts FILE]\n"
     "      one picture of a saved state (its contacts from STATE.contacts if present)\n"
+    "  gui [PRESET | RUN_DIR] [--out DIR] [--script FILE]\n"
+    "      the interactive workbench: watch the flow, change mu_p or J live, rewind, branch\n"
+    "  replay RUN_DIR [--out DIR]\n"
+    "      the run again headless with its logged edits (window, script); every sample checked\n"
     "  plot RUN_DIR [--out FILE.png] [--size WxH]\n"
     "      mu, phi, J, chi, L and the dissipation split against strain, steady window shaded\n"
     "  schema [--markdown]\n"
@@ -40,6 +46,8 @@ Command commandNamed(const std::string& name) {
   if (name == "render") return shearlab::renderCommand;
   if (name == "analyse" || name == "analyze") return shearlab::analyseCommand;
   if (name == "schema") return shearlab::schemaCommand;
+  if (name == "gui") return shearlab::guiCommand;
+  if (name == "replay") return shearlab::replayCommand;
 #ifdef SHEARLAB_HAVE_PLOT
   if (name == "plot") return shearlab::plotCommand;
 #endif

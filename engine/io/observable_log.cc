@@ -130,9 +130,9 @@ void ObservableLog::write(const Sample& s) {
   writeLine(sampleToJson(s).dump());
 }
 
-void ObservableLog::writeEvent(const json& event) {
-  json line = event;
-  line["type"] = "event";
+void ObservableLog::writeEvent(const nlohmann::ordered_json& event) {
+  nlohmann::ordered_json line = {{"type", "event"}};
+  for (const auto& [key, value] : event.items()) line[key] = value;
   writeLine(line.dump());
 }
 

@@ -33,8 +33,8 @@ class ObservableLog {
 
   void write(const Sample& s);
   // A line that is not a sample (a parameter edit, ...): written as given; it carries
-  // "type": "event" so readers keep it apart from the samples.
-  void writeEvent(const nlohmann::json& event);
+  // "type": "event" first so readers keep it apart from the samples, then its keys in order.
+  void writeEvent(const nlohmann::ordered_json& event);
   int64_t bytes() const { return bytes_; }
   const std::string& path() const { return path_; }
 

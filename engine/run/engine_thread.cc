@@ -222,6 +222,7 @@ void EngineThread::publish() {
   status_.rewindPoints = std::move(points);
   status_.waitingForReset =
       waiting_ ? changedFields(sim.scene(), *waiting_) : std::vector<std::string>{};
+  status_.nextScene = waiting_ ? std::make_shared<const Scene>(*waiting_) : status_.scene;
   const auto& samples = sim.samples();
   const auto& shown = status_.history;
   const bool same = shown && shown->size() == samples.size() &&
@@ -328,6 +329,7 @@ void EngineThread::apply(const EngineCommand& c) {
   } catch (const std::exception& e) {
     std::lock_guard<std::mutex> lock(mutex_);
     status_.lastError = e.what();
+    ++status_.refused;
   }
 }
 

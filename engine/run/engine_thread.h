@@ -64,6 +64,7 @@ struct EngineStatus {
   bool done = false;                   // the shear ended (final files written)
   std::optional<std::string> failure;  // a guard stopped the run
   std::string lastError;               // the last refused command, with the reason
+  int64_t refused = 0;                 // commands refused so far
   std::string lastMessage;             // the last thing worth telling the user
   int64_t commandsApplied = 0;
   int64_t pendingSteps = 0;                  // asked for by `step N` and not yet done
@@ -71,6 +72,7 @@ struct EngineStatus {
   std::string folder;                        // where the current run writes
   std::shared_ptr<const Scene> scene;        // its parameters now
   std::vector<std::string> waitingForReset;  // fields set that need a rebuild
+  std::shared_ptr<const Scene> nextScene;    // what a reset starts (the waiting fields in)
   std::vector<RewindPoint> rewindPoints;     // oldest first
   std::shared_ptr<const std::vector<Sample>> history;  // every sample of the current run
 };

@@ -375,6 +375,8 @@ void Run::setParameter(const std::string& field, const json& value, const std::s
   log_->writeEvent({{"event", "set"},
                     {"time", sim_->state().time},
                     {"step", sim_->state().step},
+                    {"phase", phaseName(sim_->phase())},
+                    {"prep_step", sim_->prepSteps()},
                     {"strain", sim_->strain()},
                     {"field", field},
                     {"old", old.at(field)},
