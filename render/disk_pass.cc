@@ -30,6 +30,7 @@ flat in vec4 vColor;
 flat in float vRadius;
 flat in vec2 vDirection;
 uniform float uPixel;
+uniform float uMarks;  // 1: draw the rotation tick, 0: a plain disk
 out vec4 fragColor;
 float coverage(float insideBy) { return clamp(insideBy / uPixel + 0.5, 0.0, 1.0); }
 void main() {
@@ -44,7 +45,7 @@ void main() {
   float along = dot(vLocal, vDirection);
   float across = abs(dot(vLocal, vec2(-vDirection.y, vDirection.x)));
   float halfWidth = max(0.08 * R, 0.6 * uPixel);
-  float tick = coverage(halfWidth - across) * coverage(along - 0.35 * R) * coverage(0.9 * R - along);
+  float tick = uMarks * coverage(halfWidth - across) * coverage(along - 0.35 * R) * coverage(0.9 * R - along);
   float luminance = dot(fill, vec3(0.2126, 0.7152, 0.0722));
   vec3 ink = luminance > 0.45 ? fill * 0.3 : mix(fill, vec3(1.0), 0.75);
   vec3 c = mix(fill, ink, tick);
@@ -59,15 +60,21 @@ const float kCorners[] = {0, 2, -1.7320508f, -1, 1.7320508f, -1};
 
 }  // namespace
 
-DiskPass::DiskPass() : program_("disk", kVertex, kFragment), view_(program_), batch_(kCorners) {
+DiskPass::DiskPass()
+    : program_("disk", kVertex, kFragment),
+      view_(program_),
+      marks_(program_.uniform("uMarks")),
+      batch_(kCorners) {
   batch_.attribute(1, 4, GL_FLOAT, GL_FALSE, offsetof(DiskInstance, x));
   batch_.attribute(2, 4, GL_UNSIGNED_BYTE, GL_TRUE, offsetof(DiskInstance, rgba));
 }
 
-void DiskPass::draw(const std::vector<DiskInstance>& disks, const WorldToClip& view) {
+void DiskPass::draw(const std::vector<DiskInstance>& disks, const WorldToClip& view,
+                    bool rotationMarks) {
   if (disks.empty()) return;
   glUseProgram(program_.id());
   view_.set(view);
+  glUniform1f(marks_, rotationMarks ? 1.0f : 0.0f);
   batch_.draw(disks);
   glUseProgram(0);
 }

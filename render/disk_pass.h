@@ -1,5 +1,6 @@
 // All disks in one draw call: a triangle per disk, the circle, a thin outline and a radial
-// tick at angle theta (so rotation shows) are cut out in the fragment shader, antialiased.
+// tick at angle theta (so rotation shows; optional) are cut out in the fragment shader,
+// antialiased.
 #pragma once
 #include <vector>
 
@@ -16,11 +17,13 @@ class DiskPass {
   DiskPass(const DiskPass&) = delete;
   DiskPass& operator=(const DiskPass&) = delete;
 
-  void draw(const std::vector<DiskInstance>& disks, const WorldToClip& view);
+  void draw(const std::vector<DiskInstance>& disks, const WorldToClip& view,
+            bool rotationMarks = true);
 
  private:
   ShaderProgram program_;
   WorldToClipUniforms view_;
+  GLint marks_;
   TriangleBatch<DiskInstance> batch_;
 };
 

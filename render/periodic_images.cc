@@ -5,10 +5,30 @@
 namespace shearlab {
 namespace {
 
+void shiftX(DiskInstance& d, float by) {
+  d.x += by;
+}
+void shiftX(SegmentInstance& s, float by) {
+  s.x0 += by, s.x1 += by;
+}
+
+// Copies of `item` (spanning [lo, hi] in x) shifted by k Lx that meet [im.lo, im.hi].
+template <class Item>
+void addCopies(std::vector<Item>& out, const Item& item, double lo, double hi, const XImages& im) {
+  const double first = std::ceil((im.lo - hi) / im.Lx), last = std::floor((im.hi - lo) / im.Lx);
+  if (!(last - first < 1000)) return;  // not a view of this box (NaN, or Lx far too small)
+  for (double k = first; k <= last; ++k) {
+    out.push_back(item);
+    shiftX(out.back(), float(k * im.Lx));
+  }
+}
+
 // Adds `s` and, if it leaves [0, Lx], its copy shifted back into the box.
-void addWithImage(std::vector<SegmentInstance>& out, const SegmentInstance& s, double Lx) {
-  out.push_back(s);
+void addWithImage(std::vector<SegmentInstance>& out, const SegmentInstance& s, const XImages& im) {
   const float lo = std::fmin(s.x0, s.x1) - s.halfWidth, hi = std::fmax(s.x0, s.x1) + s.halfWidth;
+  if (im.every) return addCopies(out, s, lo, hi, im);
+  const double Lx = im.Lx;
+  out.push_back(s);
   float shift = 0;
   if (lo < 0) shift = float(Lx);
   if (hi > Lx) shift = -float(Lx);
@@ -20,7 +40,15 @@ void addWithImage(std::vector<SegmentInstance>& out, const SegmentInstance& s, d
 
 }  // namespace
 
-void addDisk(std::vector<DiskInstance>& out, const DiskInstance& d, double Lx) {
+XImages XImages::covering(double Lx, double lo, double hi) {
+  XImages im(Lx);
+  im.every = true, im.lo = lo, im.hi = hi;
+  return im;
+}
+
+void addDisk(std::vector<DiskInstance>& out, const DiskInstance& d, const XImages& im) {
+  if (im.every) return addCopies(out, d, d.x - d.radius, d.x + d.radius, im);
+  const double Lx = im.Lx;
   out.push_back(d);
   if (d.x < d.radius) {
     out.push_back(d);
@@ -31,20 +59,20 @@ void addDisk(std::vector<DiskInstance>& out, const DiskInstance& d, double Lx) {
   }
 }
 
-void addContactSegment(std::vector<SegmentInstance>& out, SegmentInstance s, double Lx) {
-  const double dx = s.x1 - s.x0;
+void addContactSegment(std::vector<SegmentInstance>& out, SegmentInstance s, const XImages& im) {
+  const double dx = s.x1 - s.x0, Lx = im.Lx;
   s.x1 = float(s.x0 + dx - Lx * std::round(dx / Lx));
-  addWithImage(out, s, Lx);
+  addWithImage(out, s, im);
 }
 
 void addArrow(std::vector<SegmentInstance>& out, double x, double y, double dx, double dy,
-              float halfWidth, uint32_t rgba, double Lx) {
+              float halfWidth, uint32_t rgba, const XImages& im) {
   const double len = std::hypot(dx, dy);
   if (!(len > 0)) return;
   const double ux = dx / len, uy = dy / len, head = 0.3 * len;
   const double tipX = x + dx, tipY = y + dy;
   auto stroke = [&](double x0, double y0, double x1, double y1) {
-    addWithImage(out, {float(x0), float(y0), float(x1), float(y1), halfWidth, rgba}, Lx);
+    addWithImage(out, {float(x0), float(y0), float(x1), float(y1), halfWidth, rgba}, im);
   };
   stroke(x, y, tipX, tipY);
   // Head strokes at +-30 degrees from the reversed direction.

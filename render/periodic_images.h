@@ -2,6 +2,8 @@
 // added so nothing pops at the seam: a disk within R of an edge is drawn a second time one
 // box width away; a segment (contact, arrow) joins its ends by the minimum image and, when it
 // crosses the seam, is drawn again from the other side. The box is scissored to [0, Lx].
+// A view wider than the box (ViewOptions::periodicImages) instead takes every copy, shifted by
+// a multiple of Lx, that meets the x range it shows.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -19,11 +21,21 @@ struct SegmentInstance {
   uint32_t rgba;
 };
 
-void addDisk(std::vector<DiskInstance>& out, const DiskInstance& d, double Lx);
+// Which images to add: a bare Lx means the seam images of a view scissored to [0, Lx].
+struct XImages {
+  XImages(double Lx) : Lx(Lx) {}  // NOLINT(google-explicit-constructor): the common case
+  // Every copy that meets x in [lo, hi].
+  static XImages covering(double Lx, double lo, double hi);
+  double Lx;
+  bool every = false;
+  double lo = 0, hi = 0;
+};
+
+void addDisk(std::vector<DiskInstance>& out, const DiskInstance& d, const XImages& images);
 // A contact between centres (x0, y0) and (x1, y1): the second end moves by the minimum image.
-void addContactSegment(std::vector<SegmentInstance>& out, SegmentInstance s, double Lx);
+void addContactSegment(std::vector<SegmentInstance>& out, SegmentInstance s, const XImages& images);
 // An arrow from (x, y) along (dx, dy): shaft and two head strokes, each with its images.
 void addArrow(std::vector<SegmentInstance>& out, double x, double y, double dx, double dy,
-              float halfWidth, uint32_t rgba, double Lx);
+              float halfWidth, uint32_t rgba, const XImages& images);
 
 }  // namespace shearlab

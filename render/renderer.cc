@@ -44,35 +44,45 @@ void checkColors(const ColorMode& mode, const FrameColors& c, const Snapshot& s)
                            std::to_string(s.contacts.size()) + " contacts");
 }
 
+// Wall grains hidden by ViewOptions::walls.
+bool hidden(const Snapshot& snap, const ViewOptions& view, size_t i) {
+  return !view.walls && snap.kind.size() == snap.size() && snap.kind[i] != 0;
+}
+
 std::vector<DiskInstance> diskInstances(const Snapshot& snap, const FrameColors& colors,
-                                        double Lx) {
+                                        const ViewOptions& viewOptions, const XImages& images) {
   std::vector<DiskInstance> disks;
   disks.reserve(snap.size() + snap.size() / 8);
   const bool haveTheta = snap.theta.size() == snap.size();
   for (size_t i = 0; i < snap.size(); ++i) {
-    if (colors.disk[i].a == 0) continue;
+    if (colors.disk[i].a == 0 || hidden(snap, viewOptions, i)) continue;
     addDisk(disks,
             {float(snap.x[i]), float(snap.y[i]), float(snap.R[i]),
              float(haveTheta ? snap.theta[i] : 0.0), colors.disk[i].packed()},
-            Lx);
+            images);
   }
   return disks;
 }
 
 std::vector<SegmentInstance> contactSegments(const Snapshot& snap, const FrameColors& colors,
-                                             const WorldToClip& view, double Lx) {
+                                             const WorldToClip& view,
+                                             const ViewOptions& viewOptions,
+                                             const XImages& images) {
   std::vector<SegmentInstance> segments;
+  if (!viewOptions.contacts) return segments;
   const float minHalf = kMinHalfWidthPixels * view.unitsPerPixel;
   for (size_t k = 0; k < colors.contact.size(); ++k) {
     const ContactStyle& style = colors.contact[k];
     const SnapshotContact& c = snap.contacts[k];
     if (!(style.width > 0) || style.color.a == 0) continue;
     if (c.i < 0 || c.j < 0 || size_t(c.i) >= snap.size() || size_t(c.j) >= snap.size()) continue;
+    // A contact with a hidden wall grain would end in empty space.
+    if (hidden(snap, viewOptions, size_t(c.i)) || hidden(snap, viewOptions, size_t(c.j))) continue;
     addContactSegment(
         segments,
         {float(snap.x[c.i]), float(snap.y[c.i]), float(snap.x[c.j]), float(snap.y[c.j]),
          std::max(float(0.5 * style.width), minHalf), style.color.packed()},
-        Lx);
+        images);
   }
   // Thick chains first, so the thin (often sliding) contacts stay visible on top.
   std::stable_sort(
@@ -82,11 +92,11 @@ std::vector<SegmentInstance> contactSegments(const Snapshot& snap, const FrameCo
 }
 
 std::vector<SegmentInstance> arrowSegments(const FrameColors& colors, const WorldToClip& view,
-                                           double Lx) {
+                                           const XImages& images) {
   std::vector<SegmentInstance> segments;
   for (const Arrow& a : colors.arrows)
     addArrow(segments, a.x, a.y, a.dx, a.dy, kArrowHalfWidthPixels * view.unitsPerPixel,
-             a.color.packed(), Lx);
+             a.color.packed(), images);
   return segments;
 }
 
@@ -101,10 +111,20 @@ void clearViewport(const Viewport& vp, Rgba background) {
   glClear(GL_COLOR_BUFFER_BIT);
 }
 
-void scissorToBox(const Viewport& vp, const FrameLayout& layout) {
-  const PixelRect& b = layout.box;
-  const int left = int(std::floor(b.x)), right = int(std::ceil(b.x + b.w));
-  const int top = int(std::floor(b.y)), bottom = int(std::ceil(b.y + b.h));
+// Where the scene may draw: the box, cut to x in [0, Lx] unless the images are shown.
+PixelRect sceneClip(const FrameLayout& l) {
+  PixelRect r = l.box;
+  if (l.periodicImages) return r;
+  const PixelRect c = l.cellPixels();
+  const float left = std::max(r.x, c.x), right = std::min(r.x + r.w, c.x + c.w);
+  if (left != r.x || right != r.x + r.w) r.x = left, r.w = std::max(0.0f, right - left);
+  return r;
+}
+
+void scissorTo(const Viewport& vp, const PixelRect& b) {
+  int left = int(std::floor(b.x)), right = int(std::ceil(b.x + b.w));
+  int top = int(std::floor(b.y)), bottom = int(std::ceil(b.y + b.h));
+  if (b.w <= 0 || b.h <= 0) right = left, bottom = top;  // nothing of the box is in view
   glEnable(GL_SCISSOR_TEST);
   glScissor(vp.x + left, vp.y + (vp.height - bottom), right - left, bottom - top);
 }
@@ -139,7 +159,8 @@ Renderer::~Renderer() = default;
 
 FrameLayout Renderer::layoutFor(const Snapshot& snap, const RenderOptions& options,
                                 const Viewport& vp) {
-  return layoutFrame(vp.width, vp.height, snapshotBounds(snap), options.header, options.legend);
+  return layoutFrame(vp.width, vp.height, snapshotBounds(snap), options.header, options.legend,
+                     options.view);
 }
 
 void Renderer::draw(const Snapshot& snap, const ColorMode& mode, const RenderOptions& options,
@@ -149,17 +170,22 @@ void Renderer::draw(const Snapshot& snap, const ColorMode& mode, const RenderOpt
   const FrameColors colors = mode.colorize(snap, options.mode);
   checkColors(mode, colors, snap);
   const WorldToClip view = worldToClip(layout);
-  const double Lx = layout.world.xMax - layout.world.xMin;
-  const std::vector<DiskInstance> disks = diskInstances(snap, colors, Lx);
-  const std::vector<SegmentInstance> contacts = contactSegments(snap, colors, view, Lx);
-  const std::vector<SegmentInstance> arrows = arrowSegments(colors, view, Lx);
+  // The period is the box's width, not the (zoomed or widened) world's.
+  const double Lx = layout.cell.xMax - layout.cell.xMin;
+  const XImages images = layout.periodicImages
+                             ? XImages::covering(Lx, layout.world.xMin, layout.world.xMax)
+                             : XImages(Lx);
+  const ViewOptions& v = options.view;
+  const std::vector<DiskInstance> disks = diskInstances(snap, colors, v, images);
+  const std::vector<SegmentInstance> contacts = contactSegments(snap, colors, view, v, images);
+  const std::vector<SegmentInstance> arrows = arrowSegments(colors, view, images);
 
   clearViewport(vp, options.background);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);  // frames stay opaque under blending
   glEnable(GL_BLEND);
   glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  scissorToBox(vp, layout);  // only [0, Lx] shows: periodic images are cut at the seam
-  disks_->draw(disks, view);
+  scissorTo(vp, sceneClip(layout));  // without images, they are cut at the seam
+  disks_->draw(disks, view, v.rotationMarks);
   segments_->draw(contacts, view);
   segments_->draw(arrows, view);
   glDisable(GL_SCISSOR_TEST);
@@ -176,9 +202,14 @@ void Renderer::drawText(const Snapshot& snap, const Legend& legend, const FrameL
       layout.showHeader ? overlayLines(snap) : std::vector<std::string>{};
   text_->frame(fbW, fbH, layout.fontPixels, [&](ImDrawList& dl, ImFont& font) {
     dl.PushClipRect(ImVec2(ox, oy), ImVec2(ox + vp.width, oy + vp.height));
-    const PixelRect& b = layout.box;
+    // The outline marks [0, Lx] however the view is zoomed, cut a little outside the box.
+    const PixelRect& a = layout.box;
+    const PixelRect b = layout.cellPixels();
+    dl.PushClipRect(ImVec2(ox + a.x - 3, oy + a.y - 3),
+                    ImVec2(ox + a.x + a.w + 3, oy + a.y + a.h + 3), true);
     dl.AddRect(ImVec2(ox + b.x - 1, oy + b.y - 1), ImVec2(ox + b.x + b.w + 1, oy + b.y + b.h + 1),
                IM_COL32(kBoxOutline.r, kBoxOutline.g, kBoxOutline.b, 255));
+    dl.PopClipRect();
     if (layout.showHeader) drawOverlay(dl, font, header, layout, ox, oy);
     if (layout.showLegend) drawLegend(dl, font, legend, layout, ox, oy);
     dl.PopClipRect();

@@ -25,6 +25,7 @@ struct RenderOptions {
   bool header = true;  // scene, strain, mu, phi, J, chi
   bool legend = true;
   Rgba background = Rgba::hex(0xffffff);
+  ViewOptions view;  // zoom, pan, periodic images, what to leave out (scene_layout.h)
 };
 
 class Renderer {
@@ -39,7 +40,8 @@ class Renderer {
   void draw(const Snapshot& snap, const ColorMode& mode, const RenderOptions& options,
             const Viewport& viewport);
 
-  // Where draw() puts things (viewport pixels, origin top-left): for tests and picking.
+  // Where draw() puts things (viewport pixels, origin top-left): for tests and picking
+  // (FrameLayout::toWorld, pickDisk in scene_layout.h).
   static FrameLayout layoutFor(const Snapshot& snap, const RenderOptions& options,
                                const Viewport& viewport);
 

@@ -20,6 +20,7 @@ add_executable(shearlab_render_tests
   test_png_io.cc
   test_render_command.cc
   test_render_pixels.cc
+  test_render_view.cc
   test_run_frames.cc
   ${PROJECT_SOURCE_DIR}/ui/render_command.cc
   ${PROJECT_SOURCE_DIR}/ui/cli_args.cc

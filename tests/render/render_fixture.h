@@ -25,4 +25,16 @@ Rgba pixelAt(const RgbaImage& image, const FrameLayout& layout, double x, double
 // Largest difference of the r, g, b channels.
 int colorDistance(Rgba a, Rgba b);
 
+// A sheared box Lx wide with no grains, and a grain added to it (theta 0, affine velocity).
+Snapshot emptyBox(double Lx);
+void add(Snapshot& s, double x, double y, double R, uint8_t kind = 0);
+// Free disks 0 (2, 2) and 1 (3, 2) and wall grain 2 (3, 1); 0-1 slides, 1-2 rolls.
+Snapshot threeDisks();
+
+constexpr int kTolerance = 3;  // flat fills come out exact; allow rounding
+#define EXPECT_COLOR(actual, expected)                                                 \
+  EXPECT_LE(colorDistance(actual, expected), kTolerance)                               \
+      << "got " << int((actual).r) << "," << int((actual).g) << "," << int((actual).b) \
+      << " expected " << int((expected).r) << "," << int((expected).g) << "," << int((expected).b)
+
 }  // namespace shearlab::testing

@@ -31,6 +31,26 @@ TEST(PeriodicImages, ContactUsesTheMinimumImageAndIsDrawnFromBothSides) {
   EXPECT_EQ(out.size(), 1u);
 }
 
+TEST(PeriodicImages, CoveringTakesEveryCopyThatMeetsTheView) {
+  const XImages view = XImages::covering(10, -5, 15);
+  std::vector<DiskInstance> out;
+  addDisk(out, {1, 1, 0.5f, 0, 0}, view);  // at 1 and 11; -9 is out of view
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_NEAR(out[0].x, 1, 1e-5);
+  EXPECT_NEAR(out[1].x, 11, 1e-5);
+  out.clear();
+  addDisk(out, {9.8f, 1, 0.5f, 0, 0}, view);  // at -0.2 and 9.8; 19.8 is out of view
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_NEAR(out[0].x, -0.2f, 1e-5);
+  EXPECT_NEAR(out[1].x, 9.8f, 1e-5);
+  std::vector<SegmentInstance> segments;
+  addContactSegment(segments, {0.3f, 1, 9.6f, 1, 0.05f, 0}, view);
+  ASSERT_EQ(segments.size(), 2u);  // the minimum image, then one box to the right
+  EXPECT_NEAR(segments[0].x1, -0.4f, 1e-5);
+  EXPECT_NEAR(segments[1].x0, 10.3f, 1e-5);
+  EXPECT_NEAR(segments[1].x1, 9.6f, 1e-5);
+}
+
 TEST(PeriodicImages, ArrowHasShaftAndHead) {
   std::vector<SegmentInstance> out;
   addArrow(out, 5, 5, 1, 0, 0.02f, 0, 10);

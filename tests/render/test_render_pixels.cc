@@ -15,40 +15,6 @@ namespace shearlab::testing {
 namespace {
 
 constexpr int kSize = 400;
-constexpr int kTolerance = 3;  // flat fills come out exact; allow rounding
-
-Snapshot emptyBox(double Lx) {
-  Snapshot s;
-  s.scene = "pixels";
-  s.phase = Phase::Shear;
-  s.Lx = Lx;
-  s.gammaDot = 0.01;
-  s.yBottom = 0;
-  s.yTop = 4;
-  return s;
-}
-
-void add(Snapshot& s, double x, double y, double R, uint8_t kind = 0) {
-  s.x.push_back(x), s.y.push_back(y), s.R.push_back(R), s.kind.push_back(kind);
-  s.vx.push_back(s.gammaDot * (y - s.yBottom)), s.vy.push_back(0);
-  s.w.push_back(-s.gammaDot / 2), s.theta.push_back(0);
-}
-
-// Free disks 0 (2, 2) and 1 (3, 2) and wall grain 2 (3, 1); 0-1 slides, 1-2 rolls.
-Snapshot threeDisks() {
-  Snapshot s = emptyBox(6);
-  add(s, 2, 2, 0.5);
-  add(s, 3, 2, 0.5);
-  add(s, 3, 1, 0.5, 1);
-  s.contacts.push_back({0, 1, 1.0, 0.5, 1, 0, true});
-  s.contacts.push_back({1, 2, 1.0, 0.1, 0, -1, false});
-  return s;
-}
-
-#define EXPECT_COLOR(actual, expected)                                                 \
-  EXPECT_LE(colorDistance(actual, expected), kTolerance)                               \
-      << "got " << int((actual).r) << "," << int((actual).g) << "," << int((actual).b) \
-      << " expected " << int((expected).r) << "," << int((expected).g) << "," << int((expected).b)
 
 TEST(RenderPixels, ContactsModeShowsSlidingAndRollingInTheirColours) {
   OffscreenRenderer r(kSize, kSize);
