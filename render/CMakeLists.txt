@@ -62,6 +62,7 @@ if(NOT render_missing)
     color_mode_registry.cc
     colormaps.cc
     disk_pass.cc
+    frame_files.cc
     imgui_layer.cc
     info_overlay.cc
     legend.cc

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "engine/snapshot.h"
+#include "frame_files.h"
 #include "frame_recorder.h"
 
 namespace shearlab {
@@ -38,10 +39,6 @@ std::string frameColorModes();
 constexpr int kMinFrameSide = 16, kMaxFrameSide = 8192;
 bool parseFrameSize(const std::string& text, int& width, int& height);
 
-// DIR/frame_000042.png
-std::string framePath(const std::string& framesDir, int64_t index);
-// 1 + the largest index of DIR/frame_NNNNNN.png (0 when none), so resumed runs continue.
-int64_t nextFrameIndex(const std::string& framesDir);
 
 // One picture of `snap` (its own OSMesa context, made and destroyed here). Throws
 // FramesUnavailable, std::invalid_argument for bad settings, std::runtime_error otherwise.

@@ -37,3 +37,4 @@ add_executable(shearlab_regression_reference regression_reference.cc)
 target_link_libraries(shearlab_regression_reference PRIVATE shearlab_io)
 target_compile_definitions(shearlab_regression_reference PRIVATE
   SHEARLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_subdirectory(gui)

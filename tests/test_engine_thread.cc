@@ -7,9 +7,12 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <thread>
 
 #include "engine/run/engine_thread.h"
+#include "engine/run/replay.h"
 #include "test_support.h"
 
 namespace shearlab {
@@ -27,6 +30,11 @@ std::unique_ptr<shearlab::Run> tinyRun(const std::string& name, double strain = 
   start.folder = dir.string();
   start.threads = 1;
   return Run::create(s, start);
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(f), {});
 }
 
 EngineCommand command(EngineCommand::Kind k, int64_t steps = 0) {
@@ -292,6 +300,42 @@ TEST(EngineThread, FieldsThatNeedARebuildWaitForReset) {
   EXPECT_EQ(st.folder, (fs::path(folder).parent_path() / "tiny").string());
   EXPECT_TRUE(fs::exists(st.folder + "/observables.jsonl"));
   EXPECT_TRUE(fs::exists(folder + "/checkpoint.bin")) << "the old run stays resumable";
+}
+
+TEST(Replay, AWindowSessionsLogReplaysHeadlessSampleForSampleAndATamperedOneDoesNot) {
+  auto run = tinyRun("replay_source", 50.0);
+  const std::string folder = run->folder();
+  {
+    EngineThread engine(std::move(run), true);
+    engine.send(command(EngineCommand::Kind::Step, 300));  // an edit during the preparation
+    engine.send(setCommand("mu_p", 0.8));
+    engine.waitIdle();
+    stepIntoShear(engine);
+    engine.send(command(EngineCommand::Kind::Step, 2000));
+    engine.send(setCommand("J", 0.03));
+    engine.send(command(EngineCommand::Kind::Step, 3000));
+    engine.send(command(EngineCommand::Kind::Checkpoint));
+    engine.waitIdle();
+  }
+  RunStart start;
+  start.folder = folder + "_replay";
+  start.force = true;
+  start.threads = 1;
+  const ReplayReport same = replayRun(folder, start);
+  EXPECT_FALSE(same.difference) << *same.difference;
+  EXPECT_EQ(same.edits, 2u);
+  EXPECT_GT(same.samples, 5u);
+
+  // The J edit said to be 0.031: the samples after it cannot match.
+  const std::string path = folder + "/observables.jsonl";
+  std::string text = slurp(path);
+  const size_t at = text.find("\"new\":0.03");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 10, "\"new\":0.031");
+  std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
+  const ReplayReport tampered = replayRun(folder, start);
+  ASSERT_TRUE(tampered.difference);
+  EXPECT_NE(tampered.difference->find("differs"), std::string::npos) << *tampered.difference;
 }
 
 }  // namespace

@@ -67,12 +67,12 @@ std::unique_ptr<Run> openRun(GuiOptions& o) {
 }
 
 int runGui(GuiOptions& o) {
+  std::vector<ScriptStep> script;
+  if (!o.script.empty()) script = parseGuiScript(o.script);
   if (const std::string why = windowUnavailableReason(); !why.empty()) {
     std::fprintf(stderr, "shearlab gui: %s\n", why.c_str());
     return kExitBadInput;
   }
-  std::vector<ScriptStep> script;
-  if (!o.script.empty()) script = parseGuiScript(o.script);
   if (o.source.empty()) o.source = defaultPresetDir() + "/sliding.json";
   if (o.threads == 0) o.threads = std::max(1, omp_get_max_threads() - 1);  // one core draws
   std::unique_ptr<Run> run = openRun(o);
