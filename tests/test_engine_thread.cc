@@ -68,12 +68,14 @@ TEST(EngineThread, StepNWhilePausedAdvancesExactlyNSteps) {
   engine.waitIdle();
   const EngineStatus b = engine.status();
   const auto snap = engine.latest();
-  // While preparing, steps count as preparation: compare the snapshot's step counter.
+  // While preparing, steps count as preparation steps.
   EXPECT_EQ(b.pendingSteps, 0);
   EXPECT_TRUE(b.paused);
   EXPECT_EQ(b.commandsApplied, a.commandsApplied + 2);
+  EXPECT_EQ(a.prepSteps, 5);
+  EXPECT_EQ(b.prepSteps, 13);
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
-  EXPECT_EQ(engine.status().step, b.step) << "paused: no stepping without a step command";
+  EXPECT_EQ(engine.status().prepSteps, b.prepSteps) << "paused: no stepping without a step command";
   ASSERT_TRUE(snap);
   EXPECT_TRUE(whole(*snap));
 }
@@ -83,7 +85,8 @@ TEST(EngineThread, ExactStepCountsInTheShear) {
   EngineThread engine(std::move(run), true);
   // Run through the preparation, then pause in the shear and count.
   engine.send(command(EngineCommand::Kind::Resume));
-  while (engine.status().step < 10 && !engine.status().done)
+  while ((engine.status().phase != Phase::Shear || engine.status().step < 10) &&
+         !engine.status().done)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   engine.send(command(EngineCommand::Kind::Pause));
   engine.waitIdle();
@@ -190,7 +193,8 @@ EngineCommand setCommand(const std::string& field, nlohmann::json value) {
 // Paused in the shear, a few steps past strain 0.
 void stepIntoShear(EngineThread& engine) {
   engine.send(command(EngineCommand::Kind::Resume));
-  while (engine.status().step < 5 && !engine.status().done && !engine.status().failure)
+  while ((engine.status().phase != Phase::Shear || engine.status().step < 5) &&
+         !engine.status().done && !engine.status().failure)
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   engine.send(command(EngineCommand::Kind::Pause));
   engine.waitIdle();
@@ -239,6 +243,23 @@ TEST(EngineThread, RewindThenTheSameCommandsGiveTheSameStateBitForBit) {
     EXPECT_GT(log.samples[k].step, log.samples[k - 1].step) << "samples in order, no repeats";
   engine.quit();
   EXPECT_NO_THROW(Run::resume(folder, false, 1)) << "a rewound run resumes";
+}
+
+TEST(EngineThread, AnEditSentAfterStepNIsAppliedAfterTheNthStep) {
+  auto run = tinyRun("edit_after_steps", 50.0);
+  const std::string folder = run->folder();
+  EngineThread engine(std::move(run), true);
+  stepIntoShear(engine);
+  const int64_t start = engine.status().step;
+  engine.send(command(EngineCommand::Kind::Step, 123));  // no wait in between
+  engine.send(setCommand("mu_p", 0.9));
+  engine.send(command(EngineCommand::Kind::Step, 7));
+  engine.send(command(EngineCommand::Kind::Checkpoint));
+  engine.waitIdle();
+  EXPECT_EQ(engine.status().step, start + 130);
+  const LogContents log = readObservableLog(folder + "/observables.jsonl");
+  ASSERT_EQ(log.events.size(), 1u);
+  EXPECT_EQ(log.events[0].at("step"), start + 123);
 }
 
 TEST(EngineThread, BranchContinuesInANewFolderWhoseHeaderNamesItsParent) {

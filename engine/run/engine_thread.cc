@@ -1,6 +1,8 @@
 #include "engine_thread.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -12,6 +14,7 @@ namespace shearlab {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+constexpr int64_t kMaxBatch = 4096;
 namespace fs = std::filesystem;
 
 std::string trimmed(const std::string& s) {
@@ -136,6 +139,7 @@ void EngineThread::quit() {
 
 std::shared_ptr<const Snapshot> EngineThread::latest() const {
   std::lock_guard<std::mutex> lock(mutex_);
+  taken_ = true;
   return latest_;
 }
 
@@ -207,6 +211,15 @@ void EngineThread::startNewRun(const Scene& scene, const std::string& folder) {
   adopt(std::move(next));
 }
 
+void EngineThread::progressLocked(const Simulation& sim) {
+  const bool shearing = sim.phase() == Phase::Shear || sim.phase() == Phase::Done;
+  status_.phase = sim.phase();
+  status_.step = shearing ? sim.state().step : 0;
+  status_.prepSteps = sim.prepSteps();
+  status_.strain = sim.strain();
+  status_.samples = static_cast<int64_t>(sim.samples().size());
+}
+
 void EngineThread::publish() {
   auto snap = run_->simulation().snapshot();
   const Simulation& sim = run_->simulation();
@@ -214,9 +227,8 @@ void EngineThread::publish() {
   std::vector<RewindPoint> points = run_->rewindPoints();
   std::lock_guard<std::mutex> lock(mutex_);
   latest_ = std::move(snap);
-  status_.step = sim.state().step;
-  status_.strain = sim.strain();
-  status_.samples = static_cast<int64_t>(sim.samples().size());
+  taken_ = false;
+  progressLocked(sim);
   status_.paused = paused_;
   status_.scene = std::move(scene);
   status_.rewindPoints = std::move(points);
@@ -245,7 +257,7 @@ void EngineThread::apply(const EngineCommand& c) {
         pendingSteps_ += c.steps;
         break;
       case K::Speed:
-        batch_ = c.steps > 0 ? c.steps : 256;
+        batch_ = c.steps;  // 0: sized by time
         break;
       case K::Set: {
         const FieldSpec* f = findField(c.field);
@@ -344,7 +356,24 @@ void EngineThread::loop() {
       const bool canStep = !finished_ && !status_.failure;
       if (queue_.empty() && !(stepping && canStep))
         wake_.wait_for(lock, std::chrono::milliseconds(50), [this] { return !queue_.empty(); });
-      commands.swap(queue_);
+      // In order; after a command that asks for steps the rest waits until they are stepped
+      // (`step 5` then `set mu_p 1`: the edit comes after the fifth step). Quit never waits.
+      const bool quitting = std::any_of(queue_.begin(), queue_.end(), [](const EngineCommand& c) {
+        return c.kind == EngineCommand::Kind::Quit;
+      });
+      if (quitting) {
+        EngineCommand q;
+        q.kind = EngineCommand::Kind::Quit;
+        commands.push_back(q);
+        queue_.clear();
+      }
+      bool held = pendingSteps_ > 0 && canStep;
+      while (!quitting && !held && !queue_.empty()) {
+        commands.push_back(std::move(queue_.front()));
+        queue_.pop_front();
+        held = commands.back().kind == EngineCommand::Kind::Step && commands.back().steps > 0 &&
+               canStep;
+      }
       busy_ = !commands.empty();
     }
     for (const auto& c : commands) {
@@ -370,14 +399,32 @@ void EngineThread::loop() {
     // Exactly the steps asked for while paused; batches of `batch_` while running.
     const bool paused = paused_ && pendingSteps_ == 0;
     if (paused) continue;
-    const int64_t n = paused_ ? pendingSteps_ : batch_;
+    const int64_t n = paused_      ? std::min(pendingSteps_, autoBatch_)
+                      : batch_ > 0 ? batch_
+                                   : autoBatch_;
     const int64_t before = run_->simulation().state().step + run_->simulation().prepSteps();
+    const auto batchStart = Clock::now();
     const RunEvents events = run_->advance(n);
+    // Batches of about a quarter of the snapshot interval: commands wait at most that long,
+    // and a large system still shows the window a new state every interval.
+    const double took = std::chrono::duration<double>(Clock::now() - batchStart).count();
+    if (took > 0 && n > 0) {
+      double interval;
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        interval = snapshotSeconds_;
+      }
+      const double perStep = took / double(n);
+      const double want = std::max(1e-3, interval / 4) / perStep;
+      autoBatch_ = std::clamp<int64_t>(std::llround(want), 1, kMaxBatch);
+    }
     const int64_t done = run_->simulation().state().step + run_->simulation().prepSteps() - before;
     pendingSteps_ -= std::min(pendingSteps_, done > 0 ? done : n);  // stepping counts them off
     {
+      const Simulation& sim = run_->simulation();
       std::lock_guard<std::mutex> lock(mutex_);
       status_.pendingSteps = pendingSteps_;
+      progressLocked(sim);  // cheap: kept current even when no snapshot is taken
       if (events.failure) status_.failure = events.failure;
     }
     if (events.done && !finished_) {
@@ -389,12 +436,14 @@ void EngineThread::loop() {
       status_.lastMessage = "the run ended: " + run_->folder() + "/summary.json";
     }
     double interval;
+    bool taken;
     {
       std::lock_guard<std::mutex> lock(mutex_);
       interval = snapshotSeconds_;
+      taken = taken_;
     }
-    if (finished_ || events.failure || paused_ ||
-        std::chrono::duration<double>(Clock::now() - lastPublish).count() >= interval) {
+    const double since = std::chrono::duration<double>(Clock::now() - lastPublish).count();
+    if (finished_ || events.failure || paused_ || (since >= interval && taken)) {
       publish();
       lastPublish = Clock::now();
     }

@@ -25,7 +25,7 @@ struct EngineCommand {
     Step,        // exactly `steps` more steps
     Set,         // `field` = `value`; fields that need a rebuild wait for Reset
     Checkpoint,  // checkpoint.bin now
-    Speed,       // `steps` per batch (0: as fast as can)
+    Speed,       // `steps` per batch (0: sized so a batch takes a quarter snapshot interval)
     Reset,       // a new run of the current parameters (with the waiting rebuild fields)
     Load,        // a new run of the preset at `path`
     Rewind,      // back to the `steps`-th most recent rewind point (1: the latest)
@@ -57,7 +57,9 @@ struct EngineOptions {
 };
 
 struct EngineStatus {
-  int64_t step = 0;  // shear steps done (preparation: 0)
+  Phase phase = Phase::Sediment;
+  int64_t step = 0;       // shear steps done (0 while preparing)
+  int64_t prepSteps = 0;  // preparation steps done
   double strain = 0;
   int64_t samples = 0;
   bool paused = false;
@@ -87,8 +89,9 @@ class EngineThread {
 
   void send(EngineCommand c);
   void quit();  // sends Quit and joins
-  // The latest published snapshot; a new one after every command that steps, every batch
-  // when `snapshotSeconds` have passed, and at the end.
+  // The latest published snapshot; a new one after every command, at the end, and while
+  // running every `snapshotSeconds` once the previous one has been read (a slow reader costs
+  // the engine no snapshots it never sees).
   std::shared_ptr<const Snapshot> latest() const;
   void setSnapshotInterval(double seconds);
   EngineStatus status() const;
@@ -104,6 +107,7 @@ class EngineThread {
   void loop();
   void apply(const EngineCommand& c);
   void publish();
+  void progressLocked(const Simulation& sim);  // step, strain, samples; mutex_ held
   void startNewRun(const Scene& scene, const std::string& folder);
   void adopt(std::unique_ptr<Run> run);
   std::string nextFolderFor(const std::string& sceneName) const;
@@ -118,13 +122,15 @@ class EngineThread {
   EngineStatus status_;
   std::optional<Scene> waiting_;  // engine thread only: the parameters the next reset uses
   int64_t pendingSteps_ = 0;      // engine thread only
-  int64_t batch_ = 256;           // engine thread only
+  int64_t batch_ = 0;             // engine thread only: steps per batch (0: sized by time)
+  int64_t autoBatch_ = 64;        // engine thread only: steps that take ~1/4 snapshot interval
   bool paused_ = false;           // engine thread only
   bool finished_ = false;         // engine thread only: the current run's files are written
   bool quit_ = false;             // engine thread only
   bool busy_ = false;             // guarded by mutex_: a command is being applied
   bool stopped_ = false;          // guarded by mutex_: the loop has ended
   double snapshotSeconds_ = 1.0 / 30;
+  mutable bool taken_ = true;  // guarded by mutex_: latest() has been read since the last publish
   std::thread thread_;
 };
 

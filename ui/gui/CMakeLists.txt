@@ -10,6 +10,7 @@ endif()
 add_executable(shearlab-gui
   glfw_window.cc
   gui_main.cc
+  frame_stats.cc
   gui_script.cc
   live_plots.cc
   panel_inspect.cc
@@ -19,6 +20,7 @@ add_executable(shearlab-gui
   panel_scenes.cc
   panel_view.cc
   plot_widget.cc
+  view_cache.cc
   window_recorder.cc
   workbench.cc
 )

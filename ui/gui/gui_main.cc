@@ -4,12 +4,14 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <thread>
 
 #include "engine/io/preset.h"
 #include "engine/run/engine_thread.h"
+#include "frame_stats.h"
 #include "gui_script.h"
 #include "ui/cli_args.h"
 #include "ui/run_command.h"
@@ -21,8 +23,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
+constexpr double kMaxFramesPerSecond = 60;
+
 struct GuiOptions {
-  std::string source, out, script, presets;
+  std::string source, out, script, presets, stats;
+  std::vector<std::string> sets;
   int threads = 0, width = 1600, height = 1000;
   bool paused = false, force = false;
 };
@@ -52,10 +57,17 @@ std::string freeRunFolder(const std::string& name) {
 }
 
 std::unique_ptr<Run> openRun(GuiOptions& o) {
-  if (fs::is_directory(o.source)) return Run::resume(o.source, o.force, o.threads);
+  if (fs::is_directory(o.source)) {
+    if (!o.sets.empty())
+      throw RunInputError(
+          "--set changes a preset; a resumed run keeps its parameters (edit them "
+          "in the window, or branch)");
+    return Run::resume(o.source, o.force, o.threads);
+  }
   Scene scene;
   try {
     scene = loadPreset(o.source);
+    for (const std::string& assignment : o.sets) applyOverride(scene, assignment);
   } catch (const std::exception& e) {
     throw RunInputError(e.what());
   }
@@ -77,6 +89,10 @@ int runGui(GuiOptions& o) {
   if (o.threads == 0) o.threads = std::max(1, omp_get_max_threads() - 1);  // one core draws
   std::unique_ptr<Run> run = openRun(o);
   std::fprintf(stderr, "shearlab gui: %s writes %s\n", o.source.c_str(), run->folder().c_str());
+  // Mesa's software rasterizer starts a thread per core; the engine's threads need them. The
+  // window keeps to the core it draws on (unless LP_NUM_THREADS says otherwise).
+  const int spare = std::max(0, omp_get_num_procs() - o.threads - 1);
+  setenv("LP_NUM_THREADS", std::to_string(spare).c_str(), /*overwrite=*/0);
   GlfwWindow window(o.width, o.height, "shearlab — " + run->scene().name);
   EngineOptions engineOptions;
   engineOptions.threads = o.threads;
@@ -90,15 +106,22 @@ int runGui(GuiOptions& o) {
       return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
           .count();
     };
+    FrameStats stats;
     while (!window.shouldClose() && stopSignal() == 0) {
+      const double frameStart = now();
       bench.pollEvents();
       runner.tick(now());
       bench.frame();
+      stats.add(now(), engine.status(), *engine.latest());
+      // At most kMaxFramesPerSecond: a faster window only takes time from the engine.
+      const double next = frameStart + 1.0 / kMaxFramesPerSecond;
+      if (now() < next) std::this_thread::sleep_for(std::chrono::duration<double>(next - now()));
       if (!bench.lastScreenshotError().empty()) {
         std::fprintf(stderr, "shearlab gui: screenshot: %s\n", bench.lastScreenshotError().c_str());
         code = kExitFailure;
       }
     }
+    if (!o.stats.empty()) stats.write(o.stats, window.description(), bench.viewRedraws());
     for (const std::string& r : runner.refusals()) {
       std::fprintf(stderr, "shearlab gui: %s\n", r.c_str());
       code = kExitFailure;
@@ -143,6 +166,12 @@ int main(int argc, char** argv) {
             if (!parseWindowSize(v, o.width, o.height))
               throw UsageError("--size must be WIDTHxHEIGHT, 320 to 8192 each, got '" + v + "'");
           })
+      .option("--set", "KEY=VALUE", "override a preset field (repeatable), as in shearlab run",
+              [&](const std::string& v) { o.sets.push_back(v); })
+      .option("--stats", "FILE",
+              "at exit, write the frame rate and the engine's rate while the window was open "
+              "(JSON; bench/gui_frame_rate.sh)",
+              &o.stats)
       .flag("--paused", "open paused (step, then resume from the run panel)", &o.paused)
       .flag("--force", "overwrite --out if it holds a run", &o.force)
       .epilog(

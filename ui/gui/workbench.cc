@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "backends/imgui_impl_glfw.h"
@@ -56,12 +57,13 @@ Workbench::Workbench(GlfwWindow& window, EngineThread& engine, std::string prese
   ImGui::StyleColorsLight();
   ImGui_ImplGlfw_InitForOpenGL(window_.handle(), true);
   ImGui_ImplOpenGL3_Init("#version 130");
-  engine_.setSnapshotInterval(1.0 / 60);
+  engine_.setSnapshotInterval(1.0 / 30);
 }
 
 Workbench::~Workbench() {
   recorder_.stop();
   window_.makeCurrent();
+  cache_.reset();
   {
     GuiScope scope(gui_);
     ImGui_ImplOpenGL3_Shutdown();
@@ -237,6 +239,17 @@ void Workbench::afterDrawing(const Areas& a, const Snapshot& snap) {
   }
 }
 
+// Everything the main view's picture depends on.
+std::string Workbench::viewKey(const Snapshot& snap) const {
+  const ViewOptions& v = view_.view;
+  char key[256];
+  std::snprintf(key, sizeof key, "%llx %s %d %.17g %.17g %.17g %.17g %d%d%d%d",
+                static_cast<unsigned long long>(snap.checksum), view_.colorMode.c_str(),
+                int(view_.mode.arrows), view_.mode.range, v.zoom, v.centerX, v.centerY,
+                int(v.periodicImages), int(v.contacts), int(v.rotationMarks), int(v.walls));
+  return key;
+}
+
 void Workbench::frame() {
   const double now = nowSeconds();
   if (lastFrameAt_ > 0) frameSeconds_ = 0.9 * frameSeconds_ + 0.1 * (now - lastFrameAt_);
@@ -258,11 +271,22 @@ void Workbench::frame() {
     drawPanels(a, *snap, st);
     ImGui::Render();
   }
+  const RenderOptions options = view_.renderOptions();
+  // A redraw at most every `cost` after the last one: drawing never takes more than half the
+  // window's time, so panels and the mouse stay responsive on a software GL at 20,000 disks.
+  if (now >= nextRedrawAt_ && cache_->begin(viewKey(*snap), a.view.width, a.view.height)) {
+    renderer_->draw(*snap, *mode_, options,
+                    Viewport{0, 0, a.view.width, a.view.height, a.view.width, a.view.height});
+    glFinish();  // what it cost, not what was queued
+    cache_->finish();
+    const double end = nowSeconds();
+    nextRedrawAt_ = end + (end - now);
+  }
   glViewport(0, 0, a.width, a.height);
   glDisable(GL_SCISSOR_TEST);
   glClearColor(0.94f, 0.94f, 0.94f, 1);
   glClear(GL_COLOR_BUFFER_BIT);
-  renderer_->draw(*snap, *mode_, view_.renderOptions(), a.view);
+  cache_->show(a.view.x, a.view.y);
   {
     GuiScope scope(gui_);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());

@@ -10,6 +10,7 @@
 #include "gui_script.h"
 #include "live_plots.h"
 #include "panels.h"
+#include "view_cache.h"
 #include "view_state.h"
 #include "window_recorder.h"
 
@@ -30,6 +31,7 @@ class Workbench : public ScriptTarget {
   void pollEvents();  // window events go to the workbench's ImGui context
   void frame();       // draws and shows one frame
   double frameSeconds() const { return frameSeconds_; }
+  int64_t viewRedraws() const { return cache_->redraws(); }
 
   // ScriptTarget
   void setColorMode(const std::string& mode) override;
@@ -52,11 +54,13 @@ class Workbench : public ScriptTarget {
   void handleViewMouse(const Snapshot& snap, const Viewport& vp);
   void drawPanels(const Areas& a, const Snapshot& snap, const EngineStatus& st);
   void afterDrawing(const Areas& a, const Snapshot& snap);
+  std::string viewKey(const Snapshot& snap) const;
 
   GlfwWindow& window_;
   EngineThread& engine_;
   std::unique_ptr<Renderer> renderer_;
   std::unique_ptr<ColorMode> mode_;
+  std::unique_ptr<ViewCache> cache_ = std::make_unique<ViewCache>();
   std::string modeName_;
   ImGuiContext* gui_ = nullptr;
   ViewState view_;
@@ -69,7 +73,7 @@ class Workbench : public ScriptTarget {
   std::string screenshotPath_, screenshotError_;
   uint64_t lastRecorded_ = 0;
   bool dragging_ = false;
-  double frameSeconds_ = 0, lastFrameAt_ = 0;
+  double frameSeconds_ = 0, lastFrameAt_ = 0, nextRedrawAt_ = 0;
 };
 
 }  // namespace shearlab
