@@ -232,6 +232,7 @@ void EngineThread::publish() {
   status_.paused = paused_;
   status_.scene = std::move(scene);
   status_.rewindPoints = std::move(points);
+  status_.lastEditStrain = run_->lastEditStrain();
   status_.waitingForReset =
       waiting_ ? changedFields(sim.scene(), *waiting_) : std::vector<std::string>{};
   status_.nextScene = waiting_ ? std::make_shared<const Scene>(*waiting_) : status_.scene;

@@ -75,6 +75,7 @@ struct EngineStatus {
   std::shared_ptr<const Scene> scene;        // its parameters now
   std::vector<std::string> waitingForReset;  // fields set that need a rebuild
   std::shared_ptr<const Scene> nextScene;    // what a reset starts (the waiting fields in)
+  double lastEditStrain = 0;                 // Run::lastEditStrain
   std::vector<RewindPoint> rewindPoints;     // oldest first
   std::shared_ptr<const std::vector<Sample>> history;  // every sample of the current run
 };

@@ -371,6 +371,7 @@ void Run::setParameter(const std::string& field, const json& value, const std::s
   } catch (const std::invalid_argument& e) {
     throw RunInputError(e.what());
   }
+  lastEditStrain_ = sim_->strain();
   const json all = sceneToJson(next), old = sceneToJson(before);
   log_->writeEvent({{"event", "set"},
                     {"time", sim_->state().time},

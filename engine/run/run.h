@@ -103,6 +103,9 @@ class Run {
   const std::string& folder() const { return folder_; }
   std::string path(const char* name) const { return folder_ + "/" + name; }
   double wallSeconds() const;
+  // Strain of the last parameter edit of this history (0: none): a steady state of the present
+  // parameters is judged on what follows it.
+  double lastEditStrain() const { return lastEditStrain_; }
   const std::string& lastCheckpoint() const { return lastCheckpointWhere_; }
   // Called with a line for the user (until_steady met, ...).
   std::function<void(const std::string&)> onMessage;
@@ -123,6 +126,7 @@ class Run {
   int64_t stepsSinceClock_ = 0;  // the wall clock is read every 256 steps, whatever the batch
   std::string lastCheckpointWhere_ = "none yet";
   double nextSteadyCheck_ = 0;
+  double lastEditStrain_ = 0;
   std::unique_ptr<SnapshotSink> frames_;
   int64_t framesEverySteps_ = 0, nextFrameStep_ = 0;
   std::optional<TrajectoryWriter> trajectory_;
@@ -134,6 +138,7 @@ class Run {
     Scene scene;
     std::vector<char> state;  // Simulation::save
     int64_t logBytes = 0;
+    double lastEditStrain = 0;
   };
   void keepIfDue();
   std::vector<KeptState> kept_;  // oldest first

@@ -62,12 +62,16 @@ std::vector<RewindPoint> Run::rewindPoints() const {
 
 void Run::keepIfDue() {
   if (keepCount_ == 0 || !shearing(*sim_) || sim_->strain() + 1e-12 < nextKeepStrain_) return;
-  if (!kept_.empty() && kept_.back().point.step == sim_->state().step) return;
+  if (!kept_.empty() && kept_.back().point.step == sim_->state().step) {
+    nextKeepStrain_ = sim_->strain() + keepEveryStrain_;  // kept already (a branch's start)
+    return;
+  }
   KeptState k;
   k.point = {sim_->state().step, sim_->strain(), sim_->state().time};
   k.scene = sim_->scene();
   k.state = savedState(*sim_);
   k.logBytes = log_->bytes();
+  k.lastEditStrain = lastEditStrain_;
   kept_.push_back(std::move(k));
   if (static_cast<int>(kept_.size()) > keepCount_) kept_.erase(kept_.begin());
   nextKeepStrain_ = sim_->strain() + keepEveryStrain_;
@@ -101,6 +105,7 @@ void Run::rewind(int k) {
     nextFrameStep_ = (step / framesEverySteps_ + 1) * framesEverySteps_;
   }
   nextSteadyCheck_ = 0;
+  lastEditStrain_ = to.lastEditStrain;
   nextKeepStrain_ = to.point.strain + keepEveryStrain_;
 }
 
@@ -131,6 +136,7 @@ std::unique_ptr<Run> Run::branch(const std::string& folder) const {
                            {"parent", header["parent"]["run"]},
                            {"scene_hash", sceneHash(sim_->scene())}});
   child->priorSeconds_ = wallSeconds();
+  child->lastEditStrain_ = lastEditStrain_;
   child->startedAt_ = child->lastCheckpointAt_ =
       std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
   child->startTrajectory(trajectoryEvery_, false);

@@ -35,15 +35,13 @@ void LivePlots::update(const EngineStatus& st, double now, double every) {
   const std::string key = std::to_string(st.runGeneration) + ":" + sceneHash(*st.scene);
   const bool rewound = history_ && st.history->size() < history_->size();
   history_ = st.history;
-  if (key != sceneKey_ || st.runGeneration != generation_ || rewound) {
-    // The steady state of the new parameters is judged on what follows the change.
-    const bool sameRun = st.runGeneration == generation_;
-    from_ = sameRun && !history_->empty() ? history_->back().strain : 0;
-    if (rewound) from_ = history_->empty() ? 0 : history_->back().strain;
+  if (key != sceneKey_ || st.lastEditStrain != from_ || rewound) {
+    // The steady state of the present parameters is judged on what follows their last change.
+    from_ = st.lastEditStrain;
     sceneKey_ = key;
-    generation_ = st.runGeneration;
     steady_.reset();
     lastJudged_ = -1e9;
+    judgedSamples_ = 0;
   }
   if (now - lastJudged_ < every || history_->size() == judgedSamples_) return;
   lastJudged_ = now;
@@ -85,23 +83,23 @@ void LivePlots::draw(float width, float height) const {
   const float w = (width - 6 * ImGui::GetStyle().ItemSpacing.x) / 6, hh = height;
   const ImVec2 size(w, hh);
   drawLinePlot("mu", strain, {{"mu", column(h, &Sample::mu), kBlue}}, window, mean("mu", kBlue),
-               size);
+               size, from_);
   ImGui::SameLine();
   drawLinePlot("phi", strain, {{"phi", column(h, &Sample::phi), kGreen}}, window,
-               mean("phi", kGreen), size);
+               mean("phi", kGreen), size, from_);
   ImGui::SameLine();
   drawLinePlot("chi", strain, {{"chi", column(h, &Sample::chi), kOrange}}, window,
-               mean("chi", kOrange), size);
+               mean("chi", kOrange), size, from_);
   ImGui::SameLine();
   drawLinePlot("L", strain,
                {{"L", column(h, &Sample::L), kBlack}, {"L_R", column(h, &Sample::L_R), kPurple}},
-               window, mean("L", kBlack), size);
+               window, mean("L", kBlack), size, from_);
   ImGui::SameLine();
   drawLinePlot("D~ split", strain,
                {{"visc", column(h, &Sample::Dt_visc), kSky},
                 {"slid", column(h, &Sample::Dt_slid), kOrange},
                 {"roll", column(h, &Sample::Dt_roll), kBlue}},
-               window, {}, size);
+               window, {}, size, from_);
   ImGui::SameLine();
   std::vector<ScatterPoint> mu, phi;
   for (const SteadyPoint& p : points_) {
@@ -109,8 +107,8 @@ void LivePlots::draw(float width, float height) const {
     phi.push_back({p.J.mean, p.phi.mean, p.phi.error, kGreen});
   }
   ImGui::BeginGroup();
-  drawScatterPlot("mu(J), steady", mu, ImVec2(w, hh / 2 - 2));
-  drawScatterPlot("phi(J), steady", phi, ImVec2(w, hh / 2 - 2));
+  drawScatterPlot("mu(J), log J", mu, ImVec2(w, hh / 2 - 2));
+  drawScatterPlot("phi(J), log J", phi, ImVec2(w, hh / 2 - 2));
   ImGui::EndGroup();
 }
 

@@ -29,9 +29,8 @@ class LivePlots {
 
  private:
   std::shared_ptr<const std::vector<Sample>> history_;
-  int generation_ = -1;
   std::string sceneKey_;
-  double from_ = 0;  // strain of the last parameter change (or rewind)
+  double from_ = 0;  // strain of the last parameter change of this history
   double lastJudged_ = -1e9;
   size_t judgedSamples_ = 0;
   std::optional<SteadyState> steady_;

@@ -69,7 +69,7 @@ void drawXLabels(ImDrawList* dl, const Frame& f, const char* lo, const char* hi)
 
 void drawLinePlot(const char* title, const std::vector<float>& x,
                   const std::vector<PlotSeries>& series, const std::optional<PlotWindow>& window,
-                  const std::vector<PlotMean>& means, ImVec2 size) {
+                  const std::vector<PlotMean>& means, ImVec2 size, double markX) {
   ImDrawList* dl = nullptr;
   Frame f = beginPlot(title, size, dl);
   if (x.size() >= 2) {
@@ -92,6 +92,8 @@ void drawLinePlot(const char* title, const std::vector<float>& x,
     }
     dl->AddLine(ImVec2(f.a.x, y), ImVec2(f.b.x, y), m.color, 1.0f);
   }
+  if (std::isfinite(markX) && markX > f.x.lo)
+    dl->AddLine(ImVec2(f.px(markX), f.a.y), ImVec2(f.px(markX), f.b.y), kFrame, 1.0f);
   const size_t n = x.size(), stride = std::max<size_t>(1, n / 1500);
   std::vector<ImVec2> line;
   for (const PlotSeries& s : series) {
@@ -141,8 +143,8 @@ void drawScatterPlot(const char* title, const std::vector<ScatterPoint>& points,
   }
   drawAxes(dl, f);
   char lo[32], hi[32];
-  std::snprintf(lo, sizeof lo, "J %.2g", std::pow(10.0, f.x.lo));
-  std::snprintf(hi, sizeof hi, "%.2g (log)", std::pow(10.0, f.x.hi));
+  std::snprintf(lo, sizeof lo, "%.1e", std::pow(10.0, f.x.lo));
+  std::snprintf(hi, sizeof hi, "%.1e", std::pow(10.0, f.x.hi));
   drawXLabels(dl, f, lo, hi);
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 #include <imgui.h>
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,9 +25,10 @@ struct PlotWindow {
   double x0, x1;  // shaded: the steady window
 };
 
+// `markX`: a vertical line (the last parameter change); NaN: none.
 void drawLinePlot(const char* title, const std::vector<float>& x,
                   const std::vector<PlotSeries>& series, const std::optional<PlotWindow>& window,
-                  const std::vector<PlotMean>& means, ImVec2 size);
+                  const std::vector<PlotMean>& means, ImVec2 size, double markX = NAN);
 
 struct ScatterPoint {
   double x, y, yError;

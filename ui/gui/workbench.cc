@@ -161,7 +161,9 @@ void Workbench::handleViewMouse(const Snapshot& snap, const Viewport& vp) {
     ImGui::GetForegroundDrawList()->AddCircle(at, float(snap.R[i] * layout.pixelsPerUnit / sx) + 2,
                                               IM_COL32(220, 0, 120, 255), 0, 2.5f);
   }
-  if (inside && !dragging_) {
+  // Hover tips once the pointer has moved: a virtual display's pointer rests mid-window.
+  if (io.MouseDelta.x != 0 || io.MouseDelta.y != 0) pointerMoved_ = true;
+  if (inside && !dragging_ && pointerMoved_) {
     const int hover = pickDisk(snap, layout, px, py);
     if (hover >= 0)
       ImGui::SetTooltip("disk %d  R %.3g  V (%.3g, %.3g)  omega %.3g\nclick to inspect", hover,

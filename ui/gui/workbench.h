@@ -72,7 +72,7 @@ class Workbench : public ScriptTarget {
   int branchGeneration_ = -1;
   std::string screenshotPath_, screenshotError_;
   uint64_t lastRecorded_ = 0;
-  bool dragging_ = false;
+  bool dragging_ = false, pointerMoved_ = false;
   double frameSeconds_ = 0, lastFrameAt_ = 0, nextRedrawAt_ = 0;
 };
 
