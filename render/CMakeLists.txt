@@ -62,6 +62,7 @@ if(NOT render_missing)
     color_mode_registry.cc
     colormaps.cc
     disk_pass.cc
+    fonts.cc
     frame_files.cc
     imgui_layer.cc
     info_overlay.cc
@@ -83,6 +84,21 @@ if(NOT render_missing)
     shader_program.cc
   )
   target_include_directories(shearlab_render SYSTEM PUBLIC ${SHEARLAB_GL_INCLUDE_DIR})
+  # The text font (render/fonts.h): DejaVu Sans for Greek letters and symbols, read at run time
+  # ($SHEARLAB_FONT overrides); without it text falls back to ImGui's ASCII font.
+  find_file(SHEARLAB_FONT_FILE DejaVuSans.ttf
+            PATHS /usr/share/fonts/truetype/dejavu /usr/share/fonts/TTF /usr/share/fonts/dejavu
+            NO_DEFAULT_PATH)
+  if(SHEARLAB_FONT_FILE)
+    message(STATUS "render/: text font ${SHEARLAB_FONT_FILE}")
+    set(shearlab_font ${SHEARLAB_FONT_FILE})
+  else()
+    message(STATUS "render/: DejaVuSans.ttf (fonts-dejavu-core) not found: legends fall back to "
+                   "ASCII names (mu, phi) until it is installed")
+    set(shearlab_font /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf)
+  endif()
+  set_source_files_properties(fonts.cc PROPERTIES COMPILE_DEFINITIONS
+                              "SHEARLAB_DEFAULT_FONT=\"${shearlab_font}\"")
   target_link_libraries(shearlab_render PUBLIC shearlab_engine PNG::PNG PRIVATE shearlab_imgui)
 endif()
 

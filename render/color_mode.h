@@ -9,6 +9,7 @@
 
 #include "colormaps.h"
 #include "engine/snapshot.h"
+#include "fonts.h"
 #include "rgba.h"
 
 namespace shearlab {
@@ -26,7 +27,7 @@ struct Arrow {
 struct ColorBar {
   Colormap map = Colormap::Viridis;
   double lo = 0, hi = 1;
-  std::string title;  // quantity and units, e.g. "|V - V^a| / (gamma_dot D)"
+  std::string title;  // quantity and units, e.g. "|V - V^a| / (γ̇ D)"
 };
 
 struct LegendEntry {
@@ -53,6 +54,9 @@ struct FrameColors {
 struct ColorModeOptions {
   bool arrows = false;  // nonaffine: arrows of V - V^a
   double range = 0;     // top of the colour bar (+-range for diverging maps); 0 = per frame
+  // How the legend writes mu, phi, gamma_dot, ...: set by the renderer from its font
+  // (withSymbols in fonts.h); Ascii for the built-in font.
+  Glyphs glyphs = Glyphs::Ascii;
 };
 
 class ColorMode {

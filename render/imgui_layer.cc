@@ -1,6 +1,7 @@
 #include "imgui_layer.h"
 
 #include <stdexcept>
+#include <utility>
 
 #include "backends/imgui_impl_opengl2.h"
 #include "gl_api.h"
@@ -28,7 +29,9 @@ std::mutex& imguiMutex() {
   return m;
 }
 
-ImGuiLayer::ImGuiLayer() {
+ImGuiLayer::ImGuiLayer(std::string fontPath)
+    : fontPath_(std::move(fontPath)),
+      glyphs_(trueTypeFontUsable(fontPath_) ? Glyphs::Unicode : Glyphs::Ascii) {
   std::lock_guard<std::mutex> lock(imguiMutex());
   IMGUI_CHECKVERSION();
   ImGuiContext* previous = ImGui::GetCurrentContext();
@@ -58,11 +61,7 @@ void ImGuiLayer::useFontSize(float fontPixels) {
   ImGuiIO& io = ImGui::GetIO();
   if (font_) ImGui_ImplOpenGL2_DestroyFontsTexture();
   io.Fonts->Clear();
-  ImFontConfig config;
-  config.SizePixels = fontPixels;  // ProggyClean is crisp at multiples of 13 px
-  config.OversampleH = config.OversampleV = 1;
-  config.PixelSnapH = true;
-  font_ = io.Fonts->AddFontDefault(&config);
+  font_ = addShearlabFont(*io.Fonts, fontPixels, &glyphs_, fontPath_);
   fontPixels_ = fontPixels;
   ImGui_ImplOpenGL2_CreateFontsTexture();
 }

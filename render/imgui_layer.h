@@ -8,6 +8,9 @@
 #pragma once
 #include <functional>
 #include <mutex>
+#include <string>
+
+#include "fonts.h"
 
 struct ImGuiContext;
 struct ImDrawList;
@@ -19,18 +22,24 @@ std::mutex& imguiMutex();
 
 class ImGuiLayer {
  public:
-  ImGuiLayer();  // needs a current GL compatibility-profile context
+  // Needs a current GL compatibility-profile context. The font is the TrueType font of
+  // `fontPath` (fonts.h), or ImGui's built-in one when that cannot be loaded.
+  explicit ImGuiLayer(std::string fontPath = shearlabFontPath());
   ~ImGuiLayer();
   ImGuiLayer(const ImGuiLayer&) = delete;
   ImGuiLayer& operator=(const ImGuiLayer&) = delete;
 
   // One ImGui frame over a framebuffer of the given size; `draw` adds to the foreground draw
-  // list with the built-in font at `fontPixels` (the atlas is rebuilt when the size changes).
+  // list with the font at `fontPixels` (the atlas is rebuilt when the size changes).
   void frame(int framebufferWidth, int framebufferHeight, float fontPixels,
              const std::function<void(ImDrawList&, ImFont&)>& draw);
+  // What the font draws: how text for this layer writes its symbols (fonts.h).
+  Glyphs glyphs() const { return glyphs_; }
 
  private:
   void useFontSize(float fontPixels);
+  std::string fontPath_;
+  Glyphs glyphs_ = Glyphs::Ascii;
   ImGuiContext* context_ = nullptr;
   ImFont* font_ = nullptr;
   float fontPixels_ = 0;

@@ -8,7 +8,7 @@
 
 namespace shearlab {
 
-std::vector<std::string> overlayLines(const Snapshot& s) {
+std::vector<std::string> overlayLines(const Snapshot& s, Glyphs g) {
   char buf[256];
   std::snprintf(buf, sizeof buf, "%s   %s   strain %.3f   %zu grains",
                 s.scene.empty() ? "(unnamed scene)" : s.scene.c_str(), phaseName(s.phase), s.strain,
@@ -16,7 +16,8 @@ std::vector<std::string> overlayLines(const Snapshot& s) {
   std::vector<std::string> lines = {buf};
   if (s.latest) {
     const Sample& m = *s.latest;
-    std::snprintf(buf, sizeof buf, "mu %.3f  phi %.3f  J %.3g  chi %.3f", m.mu, m.phi, m.J, m.chi);
+    const std::string format = withSymbols("{mu} %.3f  {phi} %.3f  J %.3g  {chi} %.3f", g);
+    std::snprintf(buf, sizeof buf, format.c_str(), m.mu, m.phi, m.J, m.chi);
     std::string line = buf;
     if (std::abs(m.strain - s.strain) > 5e-3) {  // say when the sample is older than the frame
       std::snprintf(buf, sizeof buf, "  (sample at %.3f)", m.strain);
@@ -24,7 +25,7 @@ std::vector<std::string> overlayLines(const Snapshot& s) {
     }
     lines.push_back(line);
   } else {
-    lines.push_back("no sample yet: mu, phi, J, chi unknown");
+    lines.push_back(withSymbols("no sample yet: {mu}, {phi}, J, {chi} unknown", g));
   }
   return lines;
 }

@@ -54,7 +54,7 @@ class ClustersMode : public ColorMode {
         notes_(std::move(notes)) {}
   std::string name() const override { return name_; }
 
-  FrameColors colorize(const Snapshot& s, const ColorModeOptions&) const override {
+  FrameColors colorize(const Snapshot& s, const ColorModeOptions& o) const override {
     const ClusterLabels clusters = labeler_(s);
     const std::vector<int> color = clusterColors(s, clusters);
     FrameColors out;
@@ -71,8 +71,8 @@ class ClustersMode : public ColorMode {
     Legend& l = out.legend;
     size_t clustered = 0;
     for (int size : clusters.sizes) clustered += size_t(size);
-    l.title = title_ + ": " + std::to_string(clusters.sizes.size()) + " of >= 2 disks (" +
-              std::to_string(clustered) + " disks)";
+    l.title = title_ + ": " + std::to_string(clusters.sizes.size()) +
+              withSymbols(" of {ge} 2 disks (", o.glyphs) + std::to_string(clustered) + " disks)";
     for (size_t q = 0; q < std::min(kLegendClusters, clusters.sizes.size()); ++q)
       l.entries.push_back({LegendEntry::Swatch::Disk, kClusterPalette[color[q]],
                            std::to_string(clusters.sizes[q]) + " disks"});

@@ -15,7 +15,7 @@ class ContactsMode : public ColorMode {
  public:
   std::string name() const override { return "contacts"; }
 
-  FrameColors colorize(const Snapshot& s, const ColorModeOptions&) const override {
+  FrameColors colorize(const Snapshot& s, const ColorModeOptions& o) const override {
     FrameColors out;
     out.disk = kindColors(s, palette::kNeutral);
     double sum = 0;
@@ -37,15 +37,17 @@ class ContactsMode : public ColorMode {
     l.title = "contacts (force chains)";
     l.entries = {
         {LegendEntry::Swatch::Line, palette::kSliding,
-         "sliding |ft| = mu_p fn (" + std::to_string(sliding) + ")"},
+         withSymbols("sliding |ft| = {mu}_p fn (", o.glyphs) + std::to_string(sliding) + ")"},
         {LegendEntry::Swatch::Line, palette::kRolling,
-         "rolling |ft| < mu_p fn (" + std::to_string(s.contacts.size() - sliding) + ")"},
+         withSymbols("rolling |ft| < {mu}_p fn (", o.glyphs) +
+             std::to_string(s.contacts.size() - sliding) + ")"},
         wallEntry(),
     };
     if (s.contacts.empty())
       l.notes.push_back("no contacts in this snapshot");
     else
-      l.notes.push_back("width ~ fn: " + formatNumber(kWidthAtMeanForce) + " D at mean fn = " +
+      l.notes.push_back(withSymbols("width {propto} fn: ", o.glyphs) +
+                        formatNumber(kWidthAtMeanForce) + " D at mean fn = " +
                         formatNumber(meanFn) + " p D (min " + formatNumber(kMinWidth) + " D)");
     return out;
   }

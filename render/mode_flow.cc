@@ -41,11 +41,14 @@ class NonaffineMode : public ColorMode {
 
     Legend& l = out.legend;
     l.title = "non-affine velocity";
-    l.bar = ColorBar{Colormap::Viridis, 0, top,
-                     isSheared(s) ? "|V - V^a| / (gamma_dot D)" : "|V - V^a|  [D p / eta0]"};
+    l.bar = ColorBar{
+        Colormap::Viridis, 0, top,
+        withSymbols(isSheared(s) ? "|V - V^a| / ({gamma_dot} D)" : "|V - V^a|  [D p / {eta}0]",
+                    o.glyphs)};
     l.entries = {wallEntry()};
-    l.notes.push_back(isSheared(s) ? "V^a = gamma_dot (y - y_bottom) x: affine shear"
-                                   : "gamma_dot = 0: V^a = 0 and normalised by 1");
+    l.notes.push_back(withSymbols(isSheared(s) ? "V^a = {gamma_dot} (y - y_bottom) x: affine shear"
+                                               : "{gamma_dot} = 0: V^a = 0 and normalised by 1",
+                                  o.glyphs));
     l.notes.push_back(o.arrows ? "arrows: V - V^a, 1 D long at " + formatNumber(top)
                                : "colours clamped above " + formatNumber(top));
     return out;
@@ -74,13 +77,18 @@ class RotationMode : public ColorMode {
 
     Legend& l = out.legend;
     l.title = "spin";
-    l.bar = ColorBar{Colormap::CoolWarm, -top, top,
-                     isSheared(s) ? "(omega - omega^a) / gamma_dot" : "omega  [p / eta0]"};
+    l.bar = ColorBar{
+        Colormap::CoolWarm, -top, top,
+        withSymbols(isSheared(s) ? "({omega} - {omega}^a) / {gamma_dot}" : "{omega}  [p / {eta}0]",
+                    o.glyphs)};
     l.entries = {wallEntry()};
-    l.notes.push_back(isSheared(s) ? "omega^a = -gamma_dot / 2: the affine spin"
-                                   : "gamma_dot = 0: omega^a = 0 and normalised by 1");
-    l.notes.push_back("red: counter-clockwise, blue: clockwise (clamped +-" + formatNumber(top) +
-                      ")");
+    l.notes.push_back(withSymbols(isSheared(s)
+                                      ? "{omega}^a = -{gamma_dot} / 2: the affine spin"
+                                      : "{gamma_dot} = 0: {omega}^a = 0 and normalised by 1",
+                                  o.glyphs));
+    l.notes.push_back(
+        withSymbols("red: counter-clockwise, blue: clockwise (clamped {pm}", o.glyphs) +
+        formatNumber(top) + ")");
     return out;
   }
 };

@@ -57,7 +57,7 @@ class RigidityMode : public ColorMode {
  public:
   std::string name() const override { return "rigidity"; }
 
-  FrameColors colorize(const Snapshot& s, const ColorModeOptions&) const override {
+  FrameColors colorize(const Snapshot& s, const ColorModeOptions& o) const override {
     const RigidityResult r = analyseRigidity(rigidityInput(s));
     const std::vector<Rgba> color = clusterColors(s, r);
     FrameColors out;
@@ -81,7 +81,7 @@ class RigidityMode : public ColorMode {
     const int64_t big = r.clustersWithAtLeast(kMinColoredDisks);
     // Two rows of entries and two notes fit the legend band: no entry for the walls (grey in
     // every mode) or for the clusters after the largest.
-    l.title = "rigid clusters: " + std::to_string(big) + " of >= 3 disks" +
+    l.title = "rigid clusters: " + std::to_string(big) + withSymbols(" of {ge} 3 disks", o.glyphs) +
               (r.spanning() ? ", one spans the gap" : "");
     if (!r.clusters.empty() && colored(r.clusters[0]))
       l.entries.push_back({LegendEntry::Swatch::Disk, kLargest,
@@ -91,8 +91,9 @@ class RigidityMode : public ColorMode {
     if (r.friction) l.entries.push_back({LegendEntry::Swatch::Line, palette::kSliding, "sliding"});
     l.entries.push_back({LegendEntry::Swatch::Line, kRedundant, "overconstrained"});
     // Notes are at most 54 characters (the legend band): short words, numbers up to 5 digits.
-    l.notes.push_back(r.friction ? "(3,3) game: 3 dof/disk, rolling 2 bars, sliding 1"
-                                 : "mu_p = 0: (2,3) game, 2 dof/disk, 1 bar/contact");
+    l.notes.push_back(
+        r.friction ? "(3,3) game: 3 dof/disk, rolling 2 bars, sliding 1"
+                   : withSymbols("{mu}_p = 0: (2,3) game, 2 dof/disk, 1 bar/contact", o.glyphs));
     l.notes.push_back(std::to_string(r.independent) + " indep. + " +
                       std::to_string(r.redundantBars) + " redundant bars; floppy " +
                       std::to_string(r.floppyModes));

@@ -4,26 +4,43 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
+
+#include "fonts.h"
 
 namespace shearlab {
 namespace {
 
-// ImGui's embedded font rasterised once into an alpha atlas; no ImGui context is needed.
+// The text font (fonts.h) rasterised into an alpha atlas, one per text scale; no ImGui context
+// is needed. The TrueType font is rasterised at the scale's size, the built-in one at 13 px and
+// drawn `scale` times larger.
 struct Font {
   ImFontAtlas atlas;
   ImFont* font = nullptr;
+  Glyphs glyphs = Glyphs::Ascii;
+  int magnify = 1;  // pixels per atlas pixel
   unsigned char* pixels = nullptr;
   int width = 0, height = 0;
-  Font() {
-    font = atlas.AddFontDefault();
+  explicit Font(int scale) {
+    font = addShearlabFont(atlas, 13.0f * float(scale), &glyphs);
+    if (glyphs == Glyphs::Ascii) {  // rebuilt at the built-in font's own size
+      atlas.Clear();
+      font = addShearlabFont(atlas, 13.0f, &glyphs, "");
+      magnify = scale;
+    }
     atlas.GetTexDataAsAlpha8(&pixels, &width, &height);
   }
 };
 
-const Font& font() {
-  static const std::unique_ptr<Font> f = std::make_unique<Font>();
+const Font& font(int scale) {
+  static std::mutex m;
+  static std::map<int, std::unique_ptr<Font>> fonts;
+  std::lock_guard<std::mutex> lock(m);
+  std::unique_ptr<Font>& f = fonts[scale];
+  if (!f) f = std::make_unique<Font>(scale);
   return *f;
 }
 
@@ -65,35 +82,37 @@ class Canvas {
         }
     }
   }
-  // Text with its top-left corner at (x, y), `scale` times the font's 13 px; returns its width.
+  // UTF-8 text with its top-left corner at (x, y), `scale` times the font's 13 px; returns its
+  // width.
   int text(int x, int y, const std::string& s, Rgba c, int scale = 1) {
-    const Font& f = font();
+    const Font& f = font(scale);
+    const int m = f.magnify;
     float pen = static_cast<float>(x);
-    for (const char ch : s) {
-      const ImFontGlyph* g =
-          f.font->FindGlyph(static_cast<ImWchar>(static_cast<unsigned char>(ch)));
-      if (!g) continue;
+    forEachCodepoint(s, [&](unsigned cp) {
+      const ImFontGlyph* g = f.font->FindGlyph(static_cast<ImWchar>(cp));
+      if (!g) return;
       const int gw = static_cast<int>(std::lround((g->U1 - g->U0) * f.width));
       const int gh = static_cast<int>(std::lround((g->V1 - g->V0) * f.height));
       const int u0 = static_cast<int>(std::lround(g->U0 * f.width));
       const int v0 = static_cast<int>(std::lround(g->V0 * f.height));
-      for (int gy = 0; gy < gh * scale; ++gy)
-        for (int gx = 0; gx < gw * scale; ++gx) {
-          const unsigned char a = f.pixels[(v0 + gy / scale) * f.width + u0 + gx / scale];
-          if (a)
-            blend(static_cast<int>(pen + g->X0 * scale) + gx,
-                  y + static_cast<int>(g->Y0 * scale) + gy, c, a / 255.f);
+      const int left = static_cast<int>(std::lround(pen + g->X0 * m));
+      const int top = y + static_cast<int>(std::lround(g->Y0 * m));
+      for (int gy = 0; gy < gh * m; ++gy)
+        for (int gx = 0; gx < gw * m; ++gx) {
+          const unsigned char a = f.pixels[(v0 + gy / m) * f.width + u0 + gx / m];
+          if (a) blend(left + gx, top + gy, c, a / 255.f);
         }
-      pen += g->AdvanceX * scale;
-    }
+      pen += g->AdvanceX * m;
+    });
     return static_cast<int>(pen) - x;
   }
   static int textWidth(const std::string& s, int scale = 1) {
+    const Font& f = font(scale);
     float w = 0;
-    for (const char ch : s)
-      if (const ImFontGlyph* g =
-              font().font->FindGlyph(static_cast<ImWchar>(static_cast<unsigned char>(ch))))
-        w += g->AdvanceX * scale;
+    forEachCodepoint(s, [&](unsigned cp) {
+      if (const ImFontGlyph* g = f.font->FindGlyph(static_cast<ImWchar>(cp)))
+        w += g->AdvanceX * f.magnify;
+    });
     return static_cast<int>(w);
   }
 
@@ -126,6 +145,10 @@ const Rgba kInk = Rgba::hex(0x202020), kGrid = Rgba::hex(0xe4e4e4),
            kShade = Rgba::hex(0x9ec9ff, 90);
 
 }  // namespace
+
+Glyphs plotGlyphs() {
+  return font(1).glyphs;
+}
 
 RgbaImage drawPlot(const PlotSpec& spec) {
   if (spec.width < 200 || spec.height < 200)

@@ -1,10 +1,11 @@
 // Time-series figures drawn on the CPU (no GL context): panels stacked over a shared x axis,
-// lines, a shaded x window, dashed horizontal marks, text in ImGui's built-in font.
+// lines, a shaded x window, dashed horizontal marks, text in the text font of fonts.h (UTF-8).
 #pragma once
 #include <cmath>
 #include <string>
 #include <vector>
 
+#include "fonts.h"
 #include "image.h"
 
 namespace shearlab {
@@ -34,6 +35,9 @@ struct PlotSpec {
   std::string shadeLabel;
   std::vector<PlotPanel> panels;
 };
+
+// What the plot's font draws: write labels with withSymbols(text, plotGlyphs()).
+Glyphs plotGlyphs();
 
 // Throws std::invalid_argument for a size below 200x200 or without panels.
 RgbaImage drawPlot(const PlotSpec& spec);

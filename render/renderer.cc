@@ -148,14 +148,18 @@ void requireRendererContext() {
         version);
 }
 
-Renderer::Renderer() {
+Renderer::Renderer(const std::string& fontPath) {
   requireRendererContext();
   disks_ = std::make_unique<DiskPass>();
   segments_ = std::make_unique<SegmentPass>();
-  text_ = std::make_unique<ImGuiLayer>();
+  text_ = std::make_unique<ImGuiLayer>(fontPath);
 }
 
 Renderer::~Renderer() = default;
+
+Glyphs Renderer::glyphs() const {
+  return text_->glyphs();
+}
 
 FrameLayout Renderer::layoutFor(const Snapshot& snap, const RenderOptions& options,
                                 const Viewport& vp) {
@@ -167,7 +171,9 @@ void Renderer::draw(const Snapshot& snap, const ColorMode& mode, const RenderOpt
                     const Viewport& vp) {
   if (vp.width <= 0 || vp.height <= 0) return;
   const FrameLayout layout = layoutFor(snap, options, vp);
-  const FrameColors colors = mode.colorize(snap, options.mode);
+  ColorModeOptions modeOptions = options.mode;
+  modeOptions.glyphs = text_->glyphs();
+  const FrameColors colors = mode.colorize(snap, modeOptions);
   checkColors(mode, colors, snap);
   const WorldToClip view = worldToClip(layout);
   // The period is the box's width, not the (zoomed or widened) world's.
@@ -199,7 +205,7 @@ void Renderer::drawText(const Snapshot& snap, const Legend& legend, const FrameL
   const int fbH = vp.framebufferHeight > 0 ? vp.framebufferHeight : vp.y + vp.height;
   const float ox = float(vp.x), oy = float(fbH - (vp.y + vp.height));  // top-left, y down
   const std::vector<std::string> header =
-      layout.showHeader ? overlayLines(snap) : std::vector<std::string>{};
+      layout.showHeader ? overlayLines(snap, text_->glyphs()) : std::vector<std::string>{};
   text_->frame(fbW, fbH, layout.fontPixels, [&](ImDrawList& dl, ImFont& font) {
     dl.PushClipRect(ImVec2(ox, oy), ImVec2(ox + vp.width, oy + vp.height));
     // The outline marks [0, Lx] however the view is zoomed, cut a little outside the box.

@@ -4,6 +4,7 @@
 // a window or a context (see gl_context.h).
 #pragma once
 #include <memory>
+#include <string>
 
 #include "color_mode.h"
 #include "scene_layout.h"
@@ -31,14 +32,19 @@ struct RenderOptions {
 class Renderer {
  public:
   // Needs a current OpenGL >= 3.3 compatibility-profile context (ImGui's OpenGL2 backend draws
-  // the text); throws std::runtime_error naming what is missing.
-  Renderer();
+  // the text); throws std::runtime_error naming what is missing. The text font is the
+  // TrueType font at `fontPath` (fonts.h), or ImGui's ASCII font when that cannot be loaded.
+  explicit Renderer(const std::string& fontPath = shearlabFontPath());
   ~Renderer();  // with the same context current
   Renderer(const Renderer&) = delete;
   Renderer& operator=(const Renderer&) = delete;
 
+  // The legend and header write their symbols for the text font (options.mode.glyphs is
+  // replaced by glyphs()).
   void draw(const Snapshot& snap, const ColorMode& mode, const RenderOptions& options,
             const Viewport& viewport);
+  // Unicode when the TrueType font was found (fonts.h), else Ascii: mu, phi, ... by name.
+  Glyphs glyphs() const;
 
   // Where draw() puts things (viewport pixels, origin top-left): for tests and picking
   // (FrameLayout::toWorld, pickDisk in scene_layout.h).

@@ -47,10 +47,18 @@ PlotSpec plotSpec(const LogContents& log, const json& summary, const PlotOptions
   spec.width = o.width;
   spec.height = o.height;
   spec.xLabel = "strain";
+  const Glyphs g = plotGlyphs();
+  auto sym = [g](const std::string& text) { return withSymbols(text, g); };
+  // A column's name as written in the figure: mu -> μ with the TrueType font.
+  auto label = [&sym](const std::string& name) {
+    for (const char* greek : {"mu", "phi", "chi"})
+      if (name == greek) return sym("{" + name + "}");
+    return name;
+  };
   const json& par = log.header.value("parameters", json::object());
   spec.title = log.header.value("scene", std::string("run")) +
-               ":  N = " + formatted("%.0f", par.value("N", NAN)) +
-               ",  mu_p = " + formatted("%g", par.value("mu_p", NAN)) +
+               ":  N = " + formatted("%.0f", par.value("N", NAN)) + sym(",  {mu}_p = ") +
+               formatted("%g", par.value("mu_p", NAN)) +
                ",  J = " + formatted("%g", par.value("J", NAN));
   auto column = [&](const char* name) {
     PlotSeries s;
@@ -78,17 +86,17 @@ PlotSpec plotSpec(const LogContents& log, const json& summary, const PlotOptions
       p.series.push_back(std::move(s));
       const double m = mean(name);
       if (std::isfinite(m))
-        p.marks.push_back(
-            {m, std::string("mean ") + name + " " + formatted("%.4g", m), darker(color)});
+        p.marks.push_back({m, "mean " + label(name) + " " + formatted("%.4g", m), darker(color)});
     }
     spec.panels.push_back(std::move(p));
   };
-  panel("mu = sigma / p", {{"mu", kBlue}});
-  panel("phi (bulk packing fraction)", {{"phi", kBlue}});
-  panel("J = eta0 gamma_dot / p", {{"J", kBlue}});
-  panel("chi (sliding fraction)", {{"chi", kBlue}});
-  panel("L = |V - V^a| / (gamma_dot D)", {{"L", kBlue}});
-  panel("D / (Omega p gamma_dot):", {{"Dt_visc", kGreen}, {"Dt_slid", kOrange}, {"Dt_roll", kRed}});
+  panel(sym("{mu} = {sigma} / p"), {{"mu", kBlue}});
+  panel(sym("{phi} (bulk packing fraction)"), {{"phi", kBlue}});
+  panel(sym("J = {eta}0 {gamma_dot} / p"), {{"J", kBlue}});
+  panel(sym("{chi} (sliding fraction)"), {{"chi", kBlue}});
+  panel(sym("L = |V - V^a| / ({gamma_dot} D)"), {{"L", kBlue}});
+  panel(sym("D / ({Omega} p {gamma_dot}):"),
+        {{"Dt_visc", kGreen}, {"Dt_slid", kOrange}, {"Dt_roll", kRed}});
   if (summary.is_object() && summary.contains("steady_state")) {
     const json& st = summary["steady_state"];
     spec.shadeLo = st.value("start_strain", NAN);

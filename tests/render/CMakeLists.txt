@@ -13,6 +13,7 @@ target_link_libraries(shearlab_render_test_support PUBLIC shearlab_headless)
 
 add_executable(shearlab_render_tests
   test_color_modes.cc
+  test_fonts.cc
   test_frame_recorder.cc
   test_golden_images.cc
   test_periodic_images.cc
@@ -26,7 +27,7 @@ add_executable(shearlab_render_tests
   ${PROJECT_SOURCE_DIR}/ui/cli_args.cc
 )
 target_link_libraries(shearlab_render_tests PRIVATE
-  shearlab_render_test_support shearlab_io GTest::gtest GTest::gtest_main)
+  shearlab_render_test_support shearlab_io shearlab_imgui GTest::gtest GTest::gtest_main)
 target_compile_definitions(shearlab_render_tests PRIVATE
   SHEARLAB_BINARY="$<TARGET_FILE:shearlab>"
   SHEARLAB_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"

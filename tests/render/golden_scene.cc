@@ -88,11 +88,15 @@ std::vector<GoldenCase> goldenCases() {
       {"golden_rigidity.png", "rigidity"},
       {"golden_plain.png", "plain"},
       {"golden_nonaffine_preparation.png", "nonaffine", false, false},
+      // Without DejaVu Sans: ImGui's built-in font and the ASCII names.
+      {"golden_ascii_rotation.png", "rotation", false, true, true},
+      {"golden_ascii_nonaffine_preparation.png", "nonaffine", false, false, true},
   };
 }
 
 RgbaImage renderGolden(const GoldenCase& c) {
-  OffscreenRenderer renderer(kGoldenWidth, kGoldenHeight);
+  OffscreenRenderer renderer(kGoldenWidth, kGoldenHeight,
+                             c.ascii ? kMissingFont : shearlabFontPath());
   RenderOptions options;
   options.mode.arrows = c.arrows;
   return renderer.render(goldenSnapshot(c.sheared), c.mode, options);

@@ -20,8 +20,13 @@ struct GoldenCase {
   std::string mode;
   bool arrows = false;
   bool sheared = true;
+  // Drawn without the TrueType font: the ASCII fallback (mu, phi, gamma_dot).
+  bool ascii = false;
 };
 std::vector<GoldenCase> goldenCases();
+
+// A font path that does not exist: what the ASCII cases draw with.
+constexpr const char* kMissingFont = "/nonexistent/shearlab-no-font.ttf";
 
 RgbaImage renderGolden(const GoldenCase& c);
 

@@ -10,7 +10,8 @@
 
 namespace shearlab::testing {
 
-OffscreenRenderer::OffscreenRenderer(int width, int height) : context_(width, height) {}
+OffscreenRenderer::OffscreenRenderer(int width, int height, const std::string& fontPath)
+    : context_(width, height), renderer_(fontPath) {}
 
 RgbaImage OffscreenRenderer::render(const Snapshot& snap, const std::string& mode,
                                     RenderOptions options) {

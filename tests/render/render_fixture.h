@@ -11,7 +11,9 @@ namespace shearlab::testing {
 
 class OffscreenRenderer {
  public:
-  OffscreenRenderer(int width, int height);
+  // `fontPath`: the text font (render/fonts.h); a missing file gives the ASCII fallback.
+  OffscreenRenderer(int width, int height, const std::string& fontPath = shearlabFontPath());
+  Glyphs glyphs() const { return renderer_.glyphs(); }
   RgbaImage render(const Snapshot& snap, const std::string& mode, RenderOptions options = {});
   FrameLayout layout(const Snapshot& snap, const RenderOptions& options = {}) const;
 

@@ -189,15 +189,23 @@ TEST(ColorModes, EveryLegendFitsItsBand) {
   // The legend band holds a title, two rows of entries or a colour bar, and two notes.
   Snapshot s = chain(0.01);
   s.contacts = {{0, 1, 1, 0, 1, 0, false}, {2, 3, 1, 0, 1, 0, true}};
+  // Characters as drawn: a combining mark (the dot of the Greek gamma_dot) takes no room.
+  auto drawnLength = [](const std::string& text) {
+    size_t n = 0;
+    forEachCodepoint(text, [&](unsigned c) { n += c < 0x0300 || c > 0x036F; });
+    return n;
+  };
   for (const auto& name : colorModeNames()) {
-    for (bool arrows : {false, true}) {
-      ColorModeOptions o;
-      o.arrows = arrows;
-      const Legend l = makeColorMode(name)->colorize(s, o).legend;
-      EXPECT_LE(l.notes.size(), 2u) << name;
-      EXPECT_FALSE(l.title.empty()) << name;
-      for (const auto& n : l.notes) EXPECT_LE(n.size(), 54u) << name << ": " << n;
-    }
+    for (bool arrows : {false, true})
+      for (Glyphs glyphs : {Glyphs::Ascii, Glyphs::Unicode}) {
+        ColorModeOptions o;
+        o.arrows = arrows;
+        o.glyphs = glyphs;
+        const Legend l = makeColorMode(name)->colorize(s, o).legend;
+        EXPECT_LE(l.notes.size(), 2u) << name;
+        EXPECT_FALSE(l.title.empty()) << name;
+        for (const auto& n : l.notes) EXPECT_LE(drawnLength(n), 54u) << name << ": " << n;
+      }
   }
 }
 

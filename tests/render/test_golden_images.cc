@@ -34,6 +34,11 @@ TEST_P(GoldenImage, MatchesTheStoredImage) {
   const std::string goldenPath = std::string(SHEARLAB_GOLDEN_DIR) + "/" + c.file;
   ASSERT_TRUE(std::filesystem::exists(goldenPath))
       << goldenPath << " is missing: regenerate with shearlab_render_goldens tests/render/data";
+  if (!c.ascii) {
+    ASSERT_TRUE(trueTypeFontUsable(shearlabFontPath()))
+        << "the golden images are drawn with " << shearlabFontPath()
+        << ", which cannot be read: install fonts-dejavu-core (or unset SHEARLAB_FONT)";
+  }
   const RgbaImage golden = readPng(goldenPath);
   const RgbaImage actual = renderGolden(c);
   ASSERT_EQ(actual.width, golden.width);

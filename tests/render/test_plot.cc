@@ -96,6 +96,33 @@ TEST_F(Plot, DefaultsToPlotPngInTheRunFolder) {
   EXPECT_EQ(image.height, 1500);
 }
 
+// Text ink (dark grey) in the top band, where the title is.
+size_t titleInk(const RgbaImage& image) {
+  size_t ink = 0;
+  for (int y = 0; y < 20; ++y)
+    for (int x = 0; x < image.width; ++x) ink += image.at(x, y).r < 100;
+  return ink;
+}
+
+TEST_F(Plot, WritesGreekWithTheFontAndAsciiWithoutIt) {
+  const std::string greek = (dir_ / "greek.png").string(), ascii = (dir_ / "ascii.png").string();
+  ASSERT_EQ(shearlab("plot '" + run() + "' --out '" + greek + "' --size 640x800"), 0);
+  // The fallback: the loader pointed at a missing file (SHEARLAB_FONT) still draws the plot.
+  const std::string command = "SHEARLAB_FONT=/nonexistent/no-font.ttf " +
+                              std::string(SHEARLAB_BINARY) + " plot '" + run() + "' --out '" +
+                              ascii + "' --size 640x800 > /dev/null 2>&1";
+  const int status = std::system(command.c_str());
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << command;
+  const RgbaImage a = readPng(greek), b = readPng(ascii);
+  ASSERT_EQ(a.width, 640);
+  ASSERT_EQ(b.width, 640);
+  EXPECT_GT(titleInk(a), 100u);
+  EXPECT_GT(titleInk(b), 100u) << "the fallback font drew no title";
+  EXPECT_NE(a.pixels, b.pixels) << "the two fonts gave the same picture";
+  EXPECT_EQ(withSymbols("{mu}", plotGlyphs()),
+            trueTypeFontUsable(shearlabFontPath()) ? "\u03BC" : "mu");
+}
+
 TEST_F(Plot, WorksWithoutASummaryAndRefusesBadInput) {
   fs::remove(run("summary.json"));
   EXPECT_EQ(shearlab("plot '" + run() + "' --out '" + (dir_ / "n.png").string() + "'"), 0);

@@ -12,6 +12,7 @@
 #include "backends/imgui_impl_glfw.h"
 #include "backends/imgui_impl_opengl3.h"
 #include "render/color_mode_registry.h"
+#include "render/fonts.h"
 #include "render/gl_api.h"
 #include "render/imgui_layer.h"
 #include "render/png_io.h"
@@ -55,6 +56,7 @@ Workbench::Workbench(GlfwWindow& window, EngineThread& engine, std::string prese
   ImGui::SetCurrentContext(gui_);
   ImGui::GetIO().IniFilename = nullptr;  // the layout is fixed; nothing to remember
   ImGui::StyleColorsLight();
+  addShearlabFont(*ImGui::GetIO().Fonts, 14.0f);  // Greek letters if DejaVu Sans is installed
   ImGui_ImplGlfw_InitForOpenGL(window_.handle(), true);
   ImGui_ImplOpenGL3_Init("#version 130");
   engine_.setSnapshotInterval(1.0 / 30);
