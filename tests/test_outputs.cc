@@ -235,8 +235,8 @@ TEST(Trajectory, ResumeCutsTornAndLaterFramesOff) {
 TEST(Trajectory, InterruptedAndResumedRunWritesEveryFrameOnce) {
   const std::string dir = cli::scratchDir("trajectory_resume");
   cli::writeFile(dir + "/tiny.json", kTiny);
-  const std::vector<std::string> common = {"--threads",    "1",   "--set", "strain=3",
-                                           "--dump-every", "0.25"};
+  const std::vector<std::string> common = {"--threads",    "1",    "--set",          "strain=3",
+                                           "--dump-every", "0.25", "--dump-contacts"};
   auto args = [&](const std::string& out) {
     std::vector<std::string> a = {"run", dir + "/tiny.json", "--out", out};
     a.insert(a.end(), common.begin(), common.end());
@@ -270,6 +270,32 @@ TEST(Trajectory, InterruptedAndResumedRunWritesEveryFrameOnce) {
   }
   EXPECT_EQ(cli::firstDifference(cut + "/trajectory.xyz", ref + "/trajectory.xyz"), "");
 
+  // --dump-contacts: one block of trajectory.contacts per frame, same steps, no duplicate,
+  // cut back and continued like the frames.
+  const auto blocks = readContactsFrames(cut + "/trajectory.contacts");
+  ASSERT_EQ(blocks.size(), frames.size());
+  size_t contacts = 0;
+  for (size_t k = 0; k < blocks.size(); ++k) {
+    EXPECT_EQ(blocks[k].step, frames[k].step) << k;
+    EXPECT_DOUBLE_EQ(blocks[k].strain, frames[k].strain) << k;
+    if (k > 0) {
+      EXPECT_GT(blocks[k].step, blocks[k - 1].step) << "duplicate block at " << k;
+    }
+    for (const auto& c : blocks[k].contacts) {
+      EXPECT_LT(static_cast<size_t>(c.i), frames[k].size());
+      EXPECT_LT(static_cast<size_t>(c.j), frames[k].size());
+    }
+    contacts += blocks[k].contacts.size();
+  }
+  EXPECT_GT(contacts, frames.size()) << "the blocks hold no contacts";
+  EXPECT_EQ(cli::firstDifference(cut + "/trajectory.contacts", ref + "/trajectory.contacts"), "");
+  // A block alone is a final.contacts: the last one is the final state's contacts.
+  Snapshot last = readExtendedXyz(ref + "/final.xyz");
+  readContacts(ref + "/final.contacts", last);
+  EXPECT_EQ(last.contacts.size(), blocks.back().contacts.size());
+  EXPECT_EQ(readObservableLogHeader(cut + "/observables.jsonl").at("trajectory").at("contacts"),
+            "trajectory.contacts");
+
   if (!python::missing("ase").empty()) {
     if (python::underCi()) FAIL() << python::missing("ase");
     return;
@@ -282,6 +308,85 @@ print(len(list(ase.io.iread(sys.argv[1], index=":"))))
                               dir, "'" + cut + "/trajectory.xyz'");
   ASSERT_EQ(py.code, 0) << py.out;
   EXPECT_EQ(std::stoul(py.out), frames.size()) << "ASE reads the trajectory frame by frame";
+  // The reader of docs/outputs.md ("Contacts of every frame"), line for line.
+  const auto contactsPy = python::run(R"(
+import sys
+import numpy as np
+def read_contacts(path):
+    frames, lines, k = [], open(path).read().splitlines(), 0
+    while k < len(lines):
+        head = dict(w.split("=", 1) for w in lines[k][1:].split() if "=" in w)
+        n = int(head["Contacts"])
+        rows = np.loadtxt(lines[k + 1:k + 1 + n], ndmin=2) if n else np.empty((0, 7))
+        frames.append((int(head["Step"]), rows))
+        k += 1 + n
+    return frames
+frames = read_contacts(sys.argv[1])
+print(len(frames), sum(len(rows) for _, rows in frames), frames[-1][0])
+)",
+                                      dir, "'" + cut + "/trajectory.contacts'");
+  ASSERT_EQ(contactsPy.code, 0) << contactsPy.out;
+  EXPECT_EQ(contactsPy.out, std::to_string(blocks.size()) + " " + std::to_string(contacts) + " " +
+                                std::to_string(blocks.back().step) + "\n");
+}
+
+TEST(Trajectory, ContactsAreCutBackToTheFramesBothFilesHold) {
+  const std::string dir = cli::scratchDir("trajectory_contacts_unit");
+  const std::string file = dir + "/trajectory.xyz", contacts = dir + "/trajectory.contacts";
+  Snapshot s;
+  s.Lx = 5;
+  s.x = {1, 2, 3}, s.y = {1, 2, 1}, s.R = {0.5, 0.5, 0.5}, s.vx = {0, 0, 0}, s.vy = {0, 0, 0},
+  s.w = {0, 0, 0}, s.theta = {0, 0, 0}, s.kind = {0, 0, 1};
+  {
+    TrajectoryWriter w = TrajectoryWriter::create(file, true);
+    EXPECT_EQ(w.contactsPath(), contacts);
+    for (int64_t step : {0, 10, 20, 30}) {
+      s.step = step;
+      s.contacts.assign(static_cast<size_t>(step / 10), {0, 1, 1.5, 0.25, 1, 0, step == 20});
+      w.append(s);
+    }
+  }
+  const std::string wholeContacts = cli::slurp(contacts);
+  auto blocks = readContactsFrames(contacts);
+  ASSERT_EQ(blocks.size(), 4u);
+  EXPECT_EQ(blocks[2].step, 20);
+  ASSERT_EQ(blocks[2].contacts.size(), 2u);
+  EXPECT_TRUE(blocks[2].contacts[1].sliding);
+  EXPECT_DOUBLE_EQ(blocks[3].contacts[0].fn, 1.5);
+
+  // The last contacts block torn: frame 30 goes from both files.
+  cli::writeFile(contacts, wholeContacts.substr(0, wholeContacts.size() - 5));
+  {
+    TrajectoryWriter w = TrajectoryWriter::resume(file, 30, true);
+    EXPECT_EQ(w.frames(), 3);
+  }
+  EXPECT_EQ(readExtendedXyzFrames(file).size(), 3u);
+  EXPECT_EQ(readContactsFrames(contacts).size(), 3u);
+  // A checkpoint at step 15: frames 0 and 10 stay; the run continues with 20.
+  {
+    TrajectoryWriter w = TrajectoryWriter::resume(file, 15, true);
+    EXPECT_EQ(w.frames(), 2);
+    s.step = 20;
+    s.contacts.assign(2, {0, 1, 1.5, 0.25, 1, 0, true});
+    w.append(s);
+  }
+  blocks = readContactsFrames(contacts);
+  const auto frames = readExtendedXyzFrames(file);
+  ASSERT_EQ(blocks.size(), 3u);
+  ASSERT_EQ(frames.size(), 3u);
+  for (size_t k = 0; k < 3; ++k) EXPECT_EQ(blocks[k].step, frames[k].step);
+  EXPECT_EQ(cli::slurp(contacts), wholeContacts.substr(0, cli::slurp(contacts).size()));
+  // A contacts file that lost its blocks (deleted): the frames are cut to what both hold.
+  fs::remove(contacts);
+  {
+    TrajectoryWriter w = TrajectoryWriter::resume(file, 30, true);
+    EXPECT_EQ(w.frames(), 0);
+  }
+  EXPECT_EQ(cli::slurp(file), "");
+  EXPECT_EQ(cli::slurp(contacts), "");
+  // A torn block is an error for the reader, naming the file.
+  cli::writeFile(contacts, wholeContacts.substr(0, wholeContacts.size() - 5));
+  EXPECT_THROW(readContactsFrames(contacts), std::runtime_error);
 }
 
 TEST(Trajectory, DumpEveryIsRefusedOnResumeAndWhenNotPositive) {
@@ -292,6 +397,11 @@ TEST(Trajectory, DumpEveryIsRefusedOnResumeAndWhenNotPositive) {
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.err.find("--dump-every"), std::string::npos) << bad.err;
   EXPECT_EQ(cli::run({"run", "--resume", dir + "/r", "--dump-every", "0.1"}).code, 2);
+  EXPECT_EQ(cli::run({"run", "--resume", dir + "/r", "--dump-contacts"}).code, 2);
+  const cli::Result alone =
+      cli::run({"run", dir + "/tiny.json", "--out", dir + "/r", "--dump-contacts"});
+  EXPECT_EQ(alone.code, 2);
+  EXPECT_NE(alone.err.find("--dump-contacts needs --dump-every"), std::string::npos) << alone.err;
   EXPECT_FALSE(fs::exists(dir + "/r"));
 }
 

@@ -42,8 +42,9 @@ struct RunOptions {
   int threads = 0;
   bool force = false, quiet = false;
   bool frames = false;
-  double framesEvery = 0.1;  // strain between frames
-  double dumpEvery = 0;      // strain between trajectory frames; 0: no trajectory
+  double framesEvery = 0.1;   // strain between frames
+  double dumpEvery = 0;       // strain between trajectory frames; 0: no trajectory
+  bool dumpContacts = false;  // each trajectory frame's contacts in DIR/trajectory.contacts
   FrameSettings frame;
   bool frameOptionsGiven = false;
 };
@@ -54,7 +55,8 @@ ArgParser runParser(RunOptions& o) {
   ArgParser p(
       "run",
       "shearlab run PRESET [--out DIR] [--set key=value]... [--threads N] [--force]\n"
-      "                           [--quiet] [--from RUN_DIR] [--dump-every STRAIN]\n"
+      "                           [--quiet] [--from RUN_DIR] [--dump-every STRAIN "
+      "[--dump-contacts]]\n"
       "                           [--frames [--frames-every STRAIN] [--size WxH] "
       "[--color MODE]]\n"
       "       shearlab run --resume DIR [--threads N] [--force] [--quiet]",
@@ -78,6 +80,10 @@ ArgParser runParser(RunOptions& o) {
               [&o](const std::string& v) {
                 o.dumpEvery = parseNumber("--dump-every", v, 1e-12, 1e4, "a strain in (0, 10000]");
               })
+      .flag("--dump-contacts",
+            "with --dump-every: each frame's contacts too, one block per frame in "
+            "DIR/trajectory.contacts",
+            &o.dumpContacts)
       .flag("--frames", "PNG frames in DIR/frames, drawn off-screen", &o.frames)
       .option("--frames-every", "STRAIN", "strain between frames (default 0.1)",
               [&o](const std::string& v) {
@@ -104,8 +110,12 @@ ArgParser runParser(RunOptions& o) {
                                             : "give either PRESET or --resume DIR");
         if (!o.resume.empty() && !o.sets.empty())
           throw UsageError("--set cannot change the scene of a run being resumed");
-        if (!o.resume.empty() && o.dumpEvery > 0)
-          throw UsageError("--dump-every is fixed when a run starts; a resumed run keeps its own");
+        if (!o.resume.empty() && (o.dumpEvery > 0 || o.dumpContacts))
+          throw UsageError(
+              "--dump-every and --dump-contacts are fixed when a run starts; a resumed run "
+              "keeps its own");
+        if (o.dumpContacts && !(o.dumpEvery > 0))
+          throw UsageError("--dump-contacts needs --dump-every STRAIN");
         if (!o.resume.empty() && !o.from.empty())
           throw UsageError(
               "--from starts a new run from another run's state; a resumed run has its own");
@@ -242,6 +252,7 @@ int RunCommand::execute() {
       start.threads = opt_.threads;
       start.warmFrom = opt_.from;
       start.dumpEvery = opt_.dumpEvery;
+      start.dumpContacts = opt_.dumpContacts;
       run_ = Run::create(scene, start);
     } else {
       run_ = Run::resume(opt_.out, opt_.force, opt_.threads);

@@ -257,14 +257,82 @@ std::vector<Snapshot> readExtendedXyzFrames(const std::string& path) {
   return frames;
 }
 
+namespace {
+
+void contactRows(std::ostringstream& o, const Snapshot& s) {
+  for (const auto& c : s.contacts)
+    o << c.i << ' ' << c.j << ' ' << c.fn << ' ' << c.ft << ' ' << c.nx << ' ' << c.ny << ' '
+      << (c.sliding ? 1 : 0) << "\n";
+}
+
+// A contact line; false if it does not hold 7 columns.
+bool parseContact(const std::string& line, SnapshotContact& c) {
+  std::istringstream in(line);
+  int sliding = 0;
+  c = SnapshotContact{};
+  if (!(in >> c.i >> c.j >> c.fn >> c.ft >> c.nx >> c.ny >> sliding)) return false;
+  c.sliding = sliding != 0;
+  return true;
+}
+
+}  // namespace
+
 void writeContacts(const std::string& path, const Snapshot& s) {
   std::ostringstream o;
   o.precision(17);
   o << "# i j fn ft nx ny sliding (ids of the XYZ file; force on j from i = fn n + ft t)\n";
-  for (const auto& c : s.contacts)
-    o << c.i << ' ' << c.j << ' ' << c.fn << ' ' << c.ft << ' ' << c.nx << ' ' << c.ny << ' '
-      << (c.sliding ? 1 : 0) << "\n";
+  contactRows(o, s);
   writeFileAtomically(path, o.str());
+}
+
+std::string contactsBlock(const Snapshot& s) {
+  std::ostringstream o;
+  o.precision(17);
+  o << "# Step=" << s.step << " Strain=" << s.strain << " Time=" << s.time
+    << " Contacts=" << s.contacts.size()
+    << " columns: i j fn ft nx ny sliding (ids of the XYZ frame of the same Step; force on j "
+       "from i = fn n + ft t)\n";
+  contactRows(o, s);
+  return o.str();
+}
+
+std::vector<ContactsFrame> readContactsFrames(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error("cannot open '" + path + "'");
+  std::vector<ContactsFrame> frames;
+  std::string line;
+  size_t number = 0;
+  auto fail = [&](const std::string& why) {
+    throw std::runtime_error(path + ":" + std::to_string(number) + ": " + why);
+  };
+  while (std::getline(f, line)) {
+    ++number;
+    if (line.empty()) continue;
+    const std::map<std::string, std::string> keys =
+        parseComment(line.size() > 1 && line[0] == '#' ? line.substr(1) : std::string());
+    if (!keys.count("step") || !keys.count("contacts"))
+      fail("expected a block header '# Step=N ... Contacts=K'");
+    ContactsFrame frame;
+    long long count = -1;
+    try {
+      frame.step = std::stoll(keys.at("step"));
+      count = std::stoll(keys.at("contacts"));
+      if (keys.count("strain")) frame.strain = std::stod(keys.at("strain"));
+      if (keys.count("time")) frame.time = std::stod(keys.at("time"));
+    } catch (const std::exception&) {
+      fail("bad Step, Contacts, Strain or Time in the block header");
+    }
+    if (count < 0) fail("negative Contacts");
+    for (long long k = 0; k < count; ++k) {
+      if (!std::getline(f, line)) fail("the block of Step=" + keys.at("step") + " is torn");
+      ++number;
+      SnapshotContact c;
+      if (!parseContact(line, c)) fail("expected 7 columns");
+      frame.contacts.push_back(c);
+    }
+    frames.push_back(std::move(frame));
+  }
+  return frames;
 }
 
 void readContacts(const std::string& path, Snapshot& s) {
@@ -276,15 +344,12 @@ void readContacts(const std::string& path, Snapshot& s) {
   while (std::getline(f, line)) {
     ++number;
     if (line.empty() || line[0] == '#') continue;
-    std::istringstream in(line);
-    SnapshotContact c{};
-    int sliding = 0;
-    if (!(in >> c.i >> c.j >> c.fn >> c.ft >> c.nx >> c.ny >> sliding))
+    SnapshotContact c;
+    if (!parseContact(line, c))
       throw std::runtime_error(path + ":" + std::to_string(number) + ": expected 7 columns");
     if (c.i < 0 || c.j < 0 || static_cast<size_t>(c.i) >= s.size() ||
         static_cast<size_t>(c.j) >= s.size())
       throw std::runtime_error(path + ":" + std::to_string(number) + ": particle id out of range");
-    c.sliding = sliding != 0;
     s.contacts.push_back(c);
   }
 }

@@ -37,6 +37,22 @@ std::optional<Snapshot> readExtendedXyzFrame(std::istream& in, const std::string
 void writeContacts(const std::string& path, const Snapshot& snap);
 // Reads them into `snap.contacts`; throws std::runtime_error naming the file and line.
 void readContacts(const std::string& path, Snapshot& snap);
+
+// One frame's contacts as a block of DIR/trajectory.contacts: final.contacts' format with the
+// frame's Step, Strain, Time and number of contacts in its first (comment) line,
+//   # Step=200 Strain=0.5 Time=1.25 Contacts=2 columns: i j fn ft nx ny sliding (...)
+//   0 1 0.81 0.12 0.6 0.8 0
+//   ...
+// so that a block alone is a valid final.contacts.
+std::string contactsBlock(const Snapshot& snap);
+struct ContactsFrame {
+  int64_t step = -1;
+  double strain = 0, time = 0;
+  std::vector<SnapshotContact> contacts;
+};
+// Every block of a trajectory.contacts file; a torn last block is an error (runtime_error
+// naming the file and line).
+std::vector<ContactsFrame> readContactsFrames(const std::string& path);
 // "DIR/final.xyz" -> "DIR/final.contacts"
 std::string contactsPathFor(const std::string& xyzPath);
 

@@ -84,7 +84,7 @@ void prepareOutputFolder(const std::string& dir, bool resuming, bool force) {
 namespace {
 
 json headerJson(const Scene& scene, const Simulation& sim, const json& startedFrom,
-                double dumpEvery) {
+                double dumpEvery, bool dumpContacts) {
   json h;
   h["shearlab_log"] = 1;
   h["version"] = kVersion;
@@ -110,6 +110,7 @@ json headerJson(const Scene& scene, const Simulation& sim, const json& startedFr
   // Read back by a resume, which continues the trajectory with the same spacing.
   h["trajectory"] =
       dumpEvery > 0 ? json{{"file", "trajectory.xyz"}, {"dump_every", dumpEvery}} : json(nullptr);
+  if (dumpEvery > 0 && dumpContacts) h["trajectory"]["contacts"] = "trajectory.contacts";
   return h;
 }
 
@@ -210,7 +211,8 @@ std::unique_ptr<Run> Run::create(const Scene& scene, const RunStart& start) {
   std::unique_ptr<Run> run(new Run);
   run->folder_ = start.folder;
   std::error_code ec;
-  for (const char* stale : {"checkpoint.bin", "summary.json", "profiles.json", "trajectory.xyz"})
+  for (const char* stale :
+       {"checkpoint.bin", "summary.json", "profiles.json", "trajectory.xyz", "trajectory.contacts"})
     fs::remove(run->path(stale), ec);
   const int threads = std::max(1, start.threads);
   json startedFrom = nullptr;
@@ -234,8 +236,10 @@ std::unique_ptr<Run> Run::create(const Scene& scene, const RunStart& start) {
     run->sim_->setThreads(
         recommendedThreads(run->sim_->state().p.size(), std::max(1, omp_get_max_threads())));
   run->log_.emplace(ObservableLog::create(
-      run->path("observables.jsonl"), headerJson(scene, *run->sim_, startedFrom, start.dumpEvery)));
+      run->path("observables.jsonl"),
+      headerJson(scene, *run->sim_, startedFrom, start.dumpEvery, start.dumpContacts)));
   run->startedAt_ = run->lastCheckpointAt_ = nowSeconds();
+  run->trajectoryContacts_ = start.dumpContacts;
   run->startTrajectory(start.dumpEvery, false);
   return run;
 }
@@ -255,6 +259,7 @@ std::unique_ptr<Run> Run::resume(const std::string& folder, bool force, int thre
     const json header = readObservableLogHeader(logPath);
     const json trajectory = header.value("trajectory", json());
     if (trajectory.is_object()) dumpEvery = trajectory.value("dump_every", 0.0);
+    run->trajectoryContacts_ = trajectory.is_object() && trajectory.contains("contacts");
     logHash = sceneHashAtEndOfLog(logPath, ck.header.logBytes);
   } catch (const std::exception& e) {
     throw RunInputError(std::string("cannot resume: ") + e.what());
@@ -417,8 +422,8 @@ void Run::startTrajectory(double dumpEvery, bool resuming) {
   if (!(dumpEvery > 0)) return;
   const std::string file = path("trajectory.xyz");
   const int64_t step = sim_->state().step;
-  trajectory_.emplace(resuming ? TrajectoryWriter::resume(file, step)
-                               : TrajectoryWriter::create(file));
+  trajectory_.emplace(resuming ? TrajectoryWriter::resume(file, step, trajectoryContacts_)
+                               : TrajectoryWriter::create(file, trajectoryContacts_));
   const Scene& s = sim_->scene();
   trajectorySchedule_.emplace(dumpEvery, s.gammaDot() * s.dt(), step, shearing(*sim_));
   trajectoryIfDue();

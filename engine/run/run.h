@@ -33,6 +33,8 @@ struct RunStart {
   int threads = 0;       // 0: as many as the system size makes worthwhile
   std::string warmFrom;  // another run's folder: start from its last checkpointed state
   double dumpEvery = 0;  // strain between frames of DIR/trajectory.xyz; 0: none
+  // With dumpEvery: each frame's contacts too, in DIR/trajectory.contacts.
+  bool dumpContacts = false;
 };
 
 // Where frames go (the renderer's recorder in the CLI; nothing in tests).
@@ -132,6 +134,7 @@ class Run {
   std::optional<TrajectoryWriter> trajectory_;
   std::optional<TrajectorySchedule> trajectorySchedule_;
   double trajectoryEvery_ = 0;
+  bool trajectoryContacts_ = false;  // trajectory.contacts beside trajectory.xyz
 
   struct KeptState {
     RewindPoint point;

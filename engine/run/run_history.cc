@@ -139,6 +139,7 @@ std::unique_ptr<Run> Run::branch(const std::string& folder) const {
   child->lastEditStrain_ = lastEditStrain_;
   child->startedAt_ = child->lastCheckpointAt_ =
       std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  child->trajectoryContacts_ = trajectoryContacts_;
   child->startTrajectory(trajectoryEvery_, false);
   child->keepRewindPoints(keepCount_, keepEveryStrain_);
   child->checkpoint();
