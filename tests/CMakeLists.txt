@@ -12,6 +12,7 @@ add_executable(shearlab_tests
   test_gap_profiles.cc
   test_guards.cc
   test_hard_cases.cc
+  test_install.cc
   test_neighbors.cc
   test_outputs.cc
   test_presets.cc
@@ -28,7 +29,16 @@ add_executable(shearlab_tests
 target_link_libraries(shearlab_tests PRIVATE shearlab_cli shearlab_run GTest::gtest GTest::gtest_main)
 target_compile_definitions(shearlab_tests PRIVATE
   SHEARLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  SHEARLAB_BINARY="$<TARGET_FILE:shearlab>")
+  SHEARLAB_BINARY="$<TARGET_FILE:shearlab>"
+  SHEARLAB_BUILD_DIR="${PROJECT_BINARY_DIR}")
+# test_install.cc installs this build into a scratch prefix: what it should find there.
+if(TARGET shearlab-gui)
+  target_compile_definitions(shearlab_tests PRIVATE SHEARLAB_HAVE_GUI=1)
+endif()
+if(TARGET shearlab_man)
+  target_compile_definitions(shearlab_tests PRIVATE SHEARLAB_HAVE_MAN=1)
+  add_dependencies(shearlab_tests shearlab_man)
+endif()
 gtest_discover_tests(shearlab_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 # Regression references (tests/data/regression_reference.json): rewritten only on purpose, with

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -259,10 +260,13 @@ Output runCapturing(const std::vector<std::string>& args) {
 }
 
 TEST(Cli, EverySubcommandAnswersHelpOnStdoutWithExitZero) {
-  std::vector<std::string> commands = {"run", "render", "schema", "analyse"};
-#ifdef SHEARLAB_HAVE_PLOT
-  commands.push_back("plot");
-#endif
+  // Every one, also where a part is not built (plot without the renderer, gui without GLFW),
+  // and gui without a display: the man page is made from these.
+  const std::vector<std::string> commands = {"run", "analyse", "replay", "render",
+                                             "gui", "plot",    "schema", "version"};
+  std::string display;
+  if (const char* d = std::getenv("DISPLAY")) display = d;
+  unsetenv("DISPLAY");
   for (const std::string& command : commands) {
     for (const std::string flag : {"--help", "-h"}) {
       const Output o = runCapturing({command, flag});
@@ -276,11 +280,12 @@ TEST(Cli, EverySubcommandAnswersHelpOnStdoutWithExitZero) {
     EXPECT_EQ(late.code, 0) << command;
     EXPECT_EQ(runCapturing({"help", command}).out, runCapturing({command, "--help"}).out);
   }
+  if (!display.empty()) setenv("DISPLAY", display.c_str(), 1);
   // Each subcommand's help lists all of its options.
   const std::string run = runCapturing({"run", "--help"}).out;
   for (const char* option :
        {"--out", "--set", "--resume", "--from", "--threads", "--force", "--quiet", "--dump-every",
-        "--frames", "--frames-every", "--size", "--color"})
+        "--dump-contacts", "--frames", "--frames-every", "--size", "--color"})
     EXPECT_NE(run.find(option), std::string::npos) << option;
   const std::string render = runCapturing({"render", "--help"}).out;
   for (const char* option :
@@ -314,7 +319,8 @@ TEST(Cli, UsageErrorsExitTwoAndNameTheOption) {
       {{"schema", "extra"}, "unexpected argument extra"},
       {{"analyse"}, "missing RUN_DIR"},
       {{"analyse", "dir", "--bogus"}, "unknown option --bogus"},
-      {{"version", "--bogus"}, "unexpected argument --bogus"},
+      {{"version", "--bogus"}, "unknown option --bogus"},
+      {{"version", "extra"}, "unexpected argument extra"},
       {{"frobnicate"}, "unknown command 'frobnicate'"},
   };
   for (const auto& c : cases) {

@@ -1,7 +1,13 @@
 # The command line: `shearlab run | analyse | render | plot | schema | version`.
-# Argument parsing and stop signals: shared with the window, which must not link the rest.
-add_library(shearlab_cli_support STATIC cli_args.cc signals.cc)
+# Argument parsing, stop signals and finding presets by name: shared with the window, which
+# must not link the rest.
+add_library(shearlab_cli_support STATIC cli_args.cc preset_lookup.cc signals.cc)
 target_include_directories(shearlab_cli_support PUBLIC ${PROJECT_SOURCE_DIR})
+# Where `shearlab run NAME` looks (ui/preset_lookup.h): the installed presets, relative to the
+# executable's folder (SHEARLAB_PRESETS_FROM_BINDIR, set by the top-level CMakeLists.txt from
+# the install layout), then this source tree's.
+set_source_files_properties(preset_lookup.cc PROPERTIES COMPILE_DEFINITIONS
+  "SHEARLAB_INSTALLED_PRESETS=\"${SHEARLAB_PRESETS_FROM_BINDIR}\";SHEARLAB_SOURCE_PRESETS=\"${PROJECT_SOURCE_DIR}/presets\"")
 
 add_library(shearlab_cli STATIC analyse_command.cc gui_launcher.cc progress.cc render_command.cc replay_command.cc run_command.cc
                                 schema_command.cc)

@@ -16,6 +16,16 @@ int guiCommand(const std::vector<std::string>& args) {
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
   const std::string gui = (self.parent_path() / "shearlab-gui").string();
   if (ec || access(gui.c_str(), X_OK) != 0) {
+    for (const std::string& a : args)
+      if (a == "--help" || a == "-h") {  // help is an answer, not a failure
+        std::printf(
+            "usage: shearlab gui [PRESET | RUN_DIR] [--out DIR] [--script FILE] ...\n\n"
+            "The interactive workbench. This shearlab was built without it (%s is "
+            "missing): install libglfw3-dev and libgl-dev and reconfigure.\n\n"
+            "  -h, --help  this help\n",
+            gui.c_str());
+        return kExitOk;
+      }
     std::fprintf(stderr,
                  "shearlab gui: this shearlab was built without the window (%s is missing): "
                  "install libglfw3-dev and libgl-dev and reconfigure; `shearlab run PRESET "

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "analyse_command.h"
+#include "cli_args.h"
 #include "engine/version.h"
 #include "gui_launcher.h"
 #include "plot_command.h"
@@ -37,9 +38,40 @@ const char kHelp[] =
     "  schema [--markdown]\n"
     "      every preset field with unit, default and allowed range\n"
     "  version, --version\n"
-    "      the version\n";
+    "      the version\n"
+    "\n"
+    "A PRESET is a file or a name: `shearlab run demo` reads presets/demo.json from this\n"
+    "folder, else from the installed presets (share/shearlab/presets beside bin/).\n"
+    "Exit codes: 0 done, 1 failure, 2 bad input or usage, 3 numerical failure, 130 / 143\n"
+    "stopped by SIGINT / SIGTERM (a checkpoint is written: --resume continues).\n";
 
 using Command = int (*)(const std::vector<std::string>&);
+
+int versionCommand(const std::vector<std::string>& args) {
+  shearlab::ArgParser parser("version", "shearlab version   (or shearlab --version)",
+                             "Prints the version of this shearlab.");
+  return shearlab::runParsed(parser, args, [] {
+    std::printf("shearlab %s\n", shearlab::kVersion);
+    return 0;
+  });
+}
+
+#ifndef SHEARLAB_HAVE_PLOT
+// `plot` in a build without the renderer: its help says so, anything else fails.
+int plotUnavailable(const std::vector<std::string>& args) {
+  const char* why = "this shearlab has no renderer (GL, ImGui, libpng): plot is not built\n";
+  for (const std::string& a : args)
+    if (a == "--help" || a == "-h") {
+      std::printf(
+          "usage: shearlab plot RUN_DIR [--out FILE.png] [--size WxH]\n\n%s\n"
+          "  -h, --help  this help\n",
+          why);
+      return 0;
+    }
+  std::fprintf(stderr, "shearlab: %s", why);
+  return shearlab::kExitFailure;
+}
+#endif
 
 Command commandNamed(const std::string& name) {
   if (name == "run") return shearlab::runCommand;
@@ -48,8 +80,11 @@ Command commandNamed(const std::string& name) {
   if (name == "schema") return shearlab::schemaCommand;
   if (name == "gui") return shearlab::guiCommand;
   if (name == "replay") return shearlab::replayCommand;
+  if (name == "version") return versionCommand;
 #ifdef SHEARLAB_HAVE_PLOT
   if (name == "plot") return shearlab::plotCommand;
+#else
+  if (name == "plot") return plotUnavailable;
 #endif
   return nullptr;
 }
@@ -73,20 +108,8 @@ int main(int argc, char** argv) {
     std::fputs(kHelp, stdout);
     return 0;
   }
-  if (command == "version" || command == "--version" || command == "-V") {
-    if (!args.empty() && args[0] != "--help" && args[0] != "-h") {
-      std::fprintf(stderr, "shearlab version: unexpected argument %s\n", args[0].c_str());
-      return shearlab::kExitBadInput;
-    }
-    std::printf("shearlab %s\n", shearlab::kVersion);
-    return 0;
-  }
+  if (command == "--version" || command == "-V") return versionCommand(args);
   if (const Command c = commandNamed(command)) return c(args);
-  if (command == "plot") {
-    std::fputs("shearlab: plot is not built: this shearlab has no renderer (GL, ImGui, libpng)\n",
-               stderr);
-    return shearlab::kExitFailure;
-  }
   std::fprintf(stderr, "shearlab: unknown command '%s'\n\n%s", command.c_str(), kHelp);
   return shearlab::kExitBadInput;
 }

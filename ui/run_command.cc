@@ -22,6 +22,7 @@
 #include "engine/prepare.h"
 #include "engine/run/run.h"
 #include "engine/simulation.h"
+#include "preset_lookup.h"
 #include "progress.h"
 #include "render/headless.h"
 #include "signals.h"
@@ -62,8 +63,9 @@ ArgParser runParser(RunOptions& o) {
       "       shearlab run --resume DIR [--threads N] [--force] [--quiet]",
       "Runs a preset (a JSON scene, presets/*.json) headless and writes DIR/observables.jsonl,\n"
       "summary.json, profiles.json, final.xyz, final.contacts and checkpoint.bin.");
-  p.positional("PRESET", "the scene: a preset file (shearlab schema lists its fields)", &o.preset,
-               false)
+  p.positional("PRESET",
+               "a preset file, or a name: demo is ./presets/demo.json, else the installed one",
+               &o.preset, false)
       .option("--out", "DIR", "output folder (default runs/NAME of the preset)", &o.out, "-o")
       .option("--set", "KEY=VALUE", "override a preset field (repeatable)",
               [&o](const std::string& v) { o.sets.push_back(v); })
@@ -130,7 +132,7 @@ ArgParser runParser(RunOptions& o) {
       })
       .epilog(
           "examples:\n"
-          "  shearlab run presets/demo.json --set mu_p=0.1 --set J=0.003\n"
+          "  shearlab run demo --set mu_p=0.1 --set J=0.003   (presets/demo.json, or installed)\n"
           "  shearlab run presets/demo.json --dump-every 0.5 --frames --color rotation\n"
           "  shearlab run --resume runs/demo\n"
           "exit codes: 0 done, 1 I/O failure, 2 bad input (nothing run), 3 numerical failure,\n"
@@ -244,7 +246,13 @@ int RunCommand::finish() {
 int RunCommand::execute() {
   try {
     if (opt_.resume.empty()) {
-      Scene scene = loadPreset(opt_.preset);
+      std::string file;
+      try {
+        file = resolvePreset(opt_.preset);
+      } catch (const PresetNotFound& e) {
+        throw BadInput(e.what());
+      }
+      Scene scene = loadPreset(file);
       for (const auto& s : opt_.sets) applyOverride(scene, s);
       RunStart start;
       start.folder = opt_.out;

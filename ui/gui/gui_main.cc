@@ -14,6 +14,7 @@
 #include "frame_stats.h"
 #include "gui_script.h"
 #include "ui/cli_args.h"
+#include "ui/preset_lookup.h"
 #include "ui/run_command.h"
 #include "ui/signals.h"
 #include "workbench.h"
@@ -42,12 +43,6 @@ bool parseWindowSize(const std::string& text, int& width, int& height) {
   return true;
 }
 
-std::string defaultPresetDir() {
-  for (const char* dir : {"presets", SHEARLAB_SOURCE_PRESETS})
-    if (fs::is_directory(dir)) return dir;
-  return "presets";
-}
-
 // A folder under runs/ that holds no run yet: runs/NAME, runs/NAME-2, ...
 std::string freeRunFolder(const std::string& name) {
   for (int k = 1;; ++k) {
@@ -66,7 +61,7 @@ std::unique_ptr<Run> openRun(GuiOptions& o) {
   }
   Scene scene;
   try {
-    scene = loadPreset(o.source);
+    scene = loadPreset(resolvePreset(o.source));  // a file, or a name as in shearlab run
     for (const std::string& assignment : o.sets) applyOverride(scene, assignment);
   } catch (const std::exception& e) {
     throw RunInputError(e.what());
@@ -148,8 +143,8 @@ int main(int argc, char** argv) {
                    "the interactive workbench: watch, edit, rewind and branch a run");
   parser
       .positional("PRESET|RUN_DIR",
-                  "a preset to run (default presets/sliding.json) or a run "
-                  "folder to continue",
+                  "a preset to run, a file or a name as in shearlab run (default "
+                  "presets/sliding.json), or a run folder to continue",
                   &o.source, false)
       .option("--out", "DIR", "the run's folder (default runs/NAME, or the next free runs/NAME-K)",
               &o.out, "-o")
