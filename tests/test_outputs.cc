@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
 
 #include <nlohmann/json.hpp>
 
@@ -47,6 +51,7 @@ print(json.dumps({"symbols": sorted(set(a.get_chemical_symbols())), "pbc": [bool
                   "cell": a.cell[:].tolist(), "x": a.positions[:, 0].tolist(),
                   "y": a.positions[:, 1].tolist(), "radius": a.arrays["radius"].tolist(),
                   "kind": a.arrays["kind"].tolist(), "id": a.arrays["id"].tolist(),
+                  "omega": a.arrays["omega"].tolist(),
                   "strain": float(a.info["Strain"]), "step": int(a.info["Step"])}))
 )",
                               cli::scratchDir("ase_final"), "'" + run + "/final.xyz'");
@@ -62,6 +67,9 @@ print(json.dumps({"symbols": sorted(set(a.get_chemical_symbols())), "pbc": [bool
     EXPECT_DOUBLE_EQ(a["x"][k].get<double>(), s.x[id]) << k;
     EXPECT_DOUBLE_EQ(a["y"][k].get<double>(), s.y[id]) << k;
     EXPECT_DOUBLE_EQ(a["radius"][k].get<double>(), s.R[id]) << k;
+    ASSERT_EQ(a["omega"][k].size(), 3u) << "omega is the vector (0, 0, omega)";
+    EXPECT_DOUBLE_EQ(a["omega"][k][2].get<double>(), s.w[id]) << k;
+    EXPECT_DOUBLE_EQ(a["omega"][k][0].get<double>(), 0.0) << k;
     const int kind = a["kind"][k];
     EXPECT_EQ(kind, s.kind[id]) << k;
     ASSERT_TRUE(kind >= 0 && kind <= 2) << kind;
@@ -72,6 +80,51 @@ print(json.dumps({"symbols": sorted(set(a.get_chemical_symbols())), "pbc": [bool
   EXPECT_GT(counts[2], 0u) << "top wall grains";
   EXPECT_DOUBLE_EQ(a["strain"].get<double>(), s.strain);
   EXPECT_EQ(a["step"].get<int64_t>(), s.step);
+}
+
+// OVITO is not in Debian, so this checks the file against OVITO's documented extended-XYZ
+// rules (ovito.org/manual/reference/file_formats/input/xyz.html): the two mandatory keys, no
+// blank around '=', and every column whose name is one of OVITO's standard names has the type
+// and width of its table, so it lands in the standard property (Position, Radius, ...).
+TEST(Xyz, FollowsOvitosDocumentedExtendedXyzRules) {
+  const std::string run = tinyRun();
+  std::ifstream f(run + "/final.xyz");
+  std::string count, comment;
+  std::getline(f, count);
+  std::getline(f, comment);
+  EXPECT_EQ(comment.find(" ="), std::string::npos);
+  EXPECT_EQ(comment.find("= "), std::string::npos);
+  EXPECT_EQ(comment.rfind("Lattice=\"", 0), 0u) << comment;
+  EXPECT_NE(comment.find(" Properties="), std::string::npos);
+  EXPECT_NE(comment.find(" pbc=\"T F F\""), std::string::npos);
+  EXPECT_NE(comment.find(" Origin=\""), std::string::npos);
+  // OVITO's table of standard column specifications (the names shearlab writes or could).
+  const std::map<std::string, std::string> ovito = {
+      {"species", "S:1"}, {"pos", "R:3"},    {"velo", "R:3"},   {"radius", "R:1"},
+      {"id", "I:1"},      {"omega", "R:3"},  {"force", "R:3"},  {"mass", "R:1"},
+      {"color", "R:3"},   {"spin", "R:1"},   {"type", "I:1"},   {"strain", "R:6"},
+      {"stress", "R:6"},  {"torque", "R:3"}, {"cluster", "I:1"}};
+  std::vector<std::string> parts;
+  std::stringstream in(kXyzProperties);
+  for (std::string p; std::getline(in, p, ':');) parts.push_back(p);
+  ASSERT_EQ(parts.size() % 3, 0u);
+  int columns = 0;
+  std::set<std::string> standard;
+  for (size_t k = 0; k < parts.size(); k += 3) {
+    columns += std::stoi(parts[k + 2]);
+    const auto it = ovito.find(parts[k]);
+    if (it == ovito.end()) continue;  // a user-defined property of the same name (kind, theta)
+    EXPECT_EQ(parts[k + 1] + ":" + parts[k + 2], it->second) << parts[k];
+    standard.insert(parts[k]);
+  }
+  EXPECT_EQ(standard, (std::set<std::string>{"species", "pos", "velo", "radius", "id", "omega"}));
+  // Text columns only for the species; every grain line has the declared number of columns.
+  std::string line;
+  std::getline(f, line);
+  std::istringstream tokens(line);
+  int n = 0;
+  for (std::string t; tokens >> t;) ++n;
+  EXPECT_EQ(n, columns) << line;
 }
 
 TEST(Xyz, ReadsColumnsInAnyOrderWithExtraColumns) {

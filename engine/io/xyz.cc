@@ -16,7 +16,7 @@
 namespace shearlab {
 
 const char kXyzProperties[] =
-    "species:S:1:pos:R:3:radius:R:1:velo:R:3:omega:R:1:theta:R:1:kind:I:1:id:I:1";
+    "species:S:1:pos:R:3:radius:R:1:velo:R:3:omega:R:3:theta:R:1:kind:I:1:id:I:1";
 
 namespace {
 
@@ -56,7 +56,7 @@ std::map<std::string, std::string> parseComment(const std::string& line) {
 // Where each quantity sits on a grain line, from the Properties string; -1 when absent.
 struct Columns {
   int species = -1, pos = -1, posWidth = 0, radius = -1, velo = -1, veloWidth = 0, omega = -1,
-      theta = -1, kind = -1, id = -1;
+      omegaWidth = 0, theta = -1, kind = -1, id = -1;
   int total = 0;
 };
 
@@ -90,8 +90,10 @@ Columns parseProperties(const std::string& properties,
     } else if (name == "velo" || name == "velocity" || name == "velocities" || name == "vel") {
       take(c.velo, real && (width == 2 || width == 3), "R:2 or R:3");
       c.veloWidth = width;
-    } else if (name == "omega") {
-      take(c.omega, real && width == 1, "R:1");
+    } else if (name == "omega" || name == "angular_velocity") {
+      // R:3 (0, 0, omega), OVITO's Angular Velocity, since 2026-12; R:1 before.
+      take(c.omega, real && (width == 1 || width == 3), "R:1 or R:3");
+      c.omegaWidth = width;
     } else if (name == "theta") {
       take(c.theta, real && width == 1, "R:1");
     } else if (name == "kind") {
@@ -128,7 +130,7 @@ std::string extendedXyzFrame(const Snapshot& s) {
     << " TopShift=" << s.topShift << " Scene=\"" << s.scene << "\"\n";
   for (size_t i = 0; i < s.size(); ++i)
     o << "X " << s.x[i] << ' ' << s.y[i] << " 0 " << s.R[i] << ' ' << s.vx[i] << ' ' << s.vy[i]
-      << " 0 " << s.w[i] << ' ' << s.theta[i] << ' ' << static_cast<int>(s.kind[i]) << ' ' << i
+      << " 0 0 0 " << s.w[i] << ' ' << s.theta[i] << ' ' << static_cast<int>(s.kind[i]) << ' ' << i
       << "\n";
   return o.str();
 }
@@ -224,7 +226,7 @@ std::optional<Snapshot> readExtendedXyzFrame(std::istream& f, const std::string&
     s.y[id] = real(c.pos + 1);
     s.R[id] = real(c.radius);
     if (c.velo >= 0) s.vx[id] = real(c.velo), s.vy[id] = real(c.velo + 1);
-    if (c.omega >= 0) s.w[id] = real(c.omega);
+    if (c.omega >= 0) s.w[id] = real(c.omega + c.omegaWidth - 1);  // the z component
     if (c.theta >= 0) s.theta[id] = real(c.theta);
     if (c.kind >= 0) {
       const double v = real(c.kind);

@@ -1,7 +1,9 @@
 // Extended XYZ (OVITO, ASE): the box as Lattice/Origin, pbc "T F F" (x-periodic), and per
 // grain: species X (ASE's dummy element, so no grain turns into an element), pos, radius,
-// velo, omega, theta, kind (0 free, 1 bottom wall, 2 top wall) and id.
+// velo, omega (the angular velocity vector (0, 0, omega): OVITO's omega:R:3), theta, kind
+// (0 free, 1 bottom wall, 2 top wall) and id. docs/outputs.md has the OVITO import settings.
 #pragma once
+#include <cstdint>
 #include <istream>
 #include <optional>
 #include <string>
