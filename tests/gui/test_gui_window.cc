@@ -139,5 +139,27 @@ TEST(GuiWindow, ABadScriptLineIsNamedBeforeAnythingRuns) {
   EXPECT_FALSE(fs::exists(dir + "/run/observables.jsonl"));
 }
 
+// `shearlab gui NAME` finds a preset by name as `shearlab run NAME` does (ui/preset_lookup.h):
+// from a folder without presets/, demo is the source tree's (or the installed) demo.json.
+TEST(GuiWindow, OpensAPresetByNameAndNamesWhereItLookedForAnUnknownOne) {
+  REQUIRE_XVFB();
+  const std::string dir = scratchDir("gui_by_name");
+  writeFile(dir + "/quit.txt", "quit\n");
+  auto gui = [&](const std::string& preset, const std::string& out) {
+    const std::string cmd = "cd '" + dir + "' && xvfb-run -a -s '-screen 0 1280x800x24' '" +
+                            kBinary + "' gui " + preset + " --out '" + out + "' --script '" + dir +
+                            "/quit.txt' > '" + dir + "/gui.out' 2> '" + dir + "/gui.err'";
+    return Result{exitCode(std::system(cmd.c_str())), slurp(dir + "/gui.err")};
+  };
+  const Result byName = gui("demo", dir + "/run");
+  ASSERT_EQ(byName.code, 0) << byName.err;
+  EXPECT_EQ(readObservableLogHeader(dir + "/run/observables.jsonl").at("parameters").at("N"), 400);
+  const Result unknown = gui("no-such-preset", dir + "/unknown");
+  EXPECT_EQ(unknown.code, 2) << unknown.err;
+  EXPECT_NE(unknown.err.find("no preset named 'no-such-preset'"), std::string::npos) << unknown.err;
+  EXPECT_NE(unknown.err.find("sliding"), std::string::npos) << "lists the presets found";
+  EXPECT_FALSE(fs::exists(dir + "/unknown/observables.jsonl"));
+}
+
 }  // namespace
 }  // namespace shearlab
