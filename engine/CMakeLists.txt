@@ -28,6 +28,7 @@ add_library(shearlab_io STATIC
   io/append_file.cc
   io/observable_log.cc
   io/preset.cc
+  io/schedule.cc
   io/profiles_json.cc
   io/summary.cc
   io/trajectory.cc

@@ -64,6 +64,7 @@ constexpr SampleField kSampleFields[] = {
     {"rigid_clusters", &Sample::rigid_clusters},
     {"rigid_largest_share", &Sample::rigid_largest_share},
     {"rigid_spanning", &Sample::rigid_spanning},
+    {"rigid_rotation", &Sample::rigid_rotation},
 };
 }  // namespace
 

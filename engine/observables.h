@@ -48,6 +48,7 @@ struct Sample {
   double rigid_clusters = NAN;       // clusters with >= 3 free disks
   double rigid_largest_share = NAN;  // free disks of the largest cluster / free disks
   double rigid_spanning = NAN;       // 1 if one cluster contains both walls
+  double rigid_rotation = NAN;       // clusters >= 10 disks: (Omega + gamma_dot/2) / gamma_dot
 
   // Every field by its log name, in log order (the JSONL writer and the averages use this).
   std::vector<std::pair<const char*, double>> fields() const;

@@ -56,6 +56,8 @@ struct Scene {
   // Barostat response then: d ln H / d strain = preshear_rate (p_top - p) / p.
   double preshear_rate = 0.25;
   bool until_steady = false;  // stop as soon as the steady-state criterion is met
+  // Live edits at set strains, "STRAIN FIELD=VALUE; ..." (io/schedule.h): a run in stages.
+  std::string schedule;
 
   // Numerics and sampling
   IntegratorKind integrator = IntegratorKind::OverdampedExplicit;

@@ -74,6 +74,12 @@ FieldSpec noHash(FieldSpec f) {
 }
 
 // Fields a running simulation can take a new value of between two steps.
+FieldSpec hashedWhenSet(FieldSpec f) {
+  f.affectsResults = true;
+  f.hashedWhenSet = true;
+  return f;
+}
+
 FieldSpec live(FieldSpec f) {
   f.editable = true;
   return f;
@@ -82,6 +88,10 @@ FieldSpec live(FieldSpec f) {
 std::vector<FieldSpec> makeFields() {
   return {
       live(text("description", &Scene::description, "One line saying what the scene shows.")),
+      hashedWhenSet(text("schedule", &Scene::schedule,
+                  "Live edits at set shear strains, as a run in stages: \"STRAIN FIELD=VALUE; "
+                  "...\", e.g. \"6 J=0.01; 12 J=0.003\" (strains increasing, within the run; "
+                  "live fields only). Each is applied, and logged, as the strain passes it.")),
       number("N", &Scene::N, "disks", "Number of free disks (wall grains are extra).", 2, 5e7),
       number("seed", &Scene::seed, "-", "Random seed for sizes and initial positions.", 0,
              9007199254740992.0),

@@ -20,6 +20,7 @@ struct FieldSpec {
   bool minExclusive = false;
   std::vector<std::string> choices;  // Choice
   bool affectsResults = true;        // part of the scene hash
+  bool hashedWhenSet = false;        // ... only when not at its default (a field added later)
   bool editable = false;             // may change while the run steps (not the particles or box)
   std::function<double(const Scene&)> getNumber;  // Boolean: 0 or 1
   std::function<void(Scene&, double)> setNumber;

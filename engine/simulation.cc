@@ -284,6 +284,14 @@ const Sample& Simulation::takeSample() {
     s.rigid_clusters = static_cast<double>(r.clustersWithAtLeast(3));
     s.rigid_largest_share = r.largestShare();
     s.rigid_spanning = r.spanning() ? 1.0 : 0.0;
+    const Particles& p = state_.p;
+    s.rigid_rotation =
+        rigidRotation(r, {p.x, p.y, p.vx, p.vy, p.kind, state_.Lx}, scene_.gammaDot());
+    RigidSizes sizes;
+    sizes.counts = clusterSizeHistogram(r, sizes.lower);
+    sizes.step = state_.step;
+    sizes.strain = state_.strain;
+    rigidSizes_ = std::move(sizes);
   }
   profiles_.append(state_.strain, measureGapProfile(in, law_.kt));
   contactsAtSample_ = exact;
@@ -409,7 +417,8 @@ void Simulation::changeParameters(const Scene& next) {
 // ---- checkpoint state ---------------------------------------------------------------------
 
 namespace {
-constexpr uint32_t kStateFormat = 3;  // 2: Sample gained gamma_dot, Omega, D~, preshear; 3: rigid_*
+constexpr uint32_t kStateFormat =
+    4;  // 2: Sample gained gamma_dot, Omega, D~, preshear; 3: rigid_*; 4: rigid_rotation
 
 void putParticles(BinaryWriter& o, const Particles& p) {
   for (auto* a : {&p.x, &p.y, &p.R, &p.vx, &p.vy, &p.w, &p.theta, &p.fx, &p.fy, &p.tq}) o.put(*a);

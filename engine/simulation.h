@@ -3,7 +3,9 @@
 // tests and benchmarks all drive this class; none re-implements a step.
 #pragma once
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "analysis/gap_profiles.h"
@@ -42,6 +44,13 @@ class Simulation {
   bool sampleDue() const;
   const Sample& takeSample();
   const std::vector<Sample>& samples() const { return samples_; }
+  // The rigid-cluster size histogram of the last sample that ran the pebble game, once.
+  struct RigidSizes {
+    int64_t step = 0;
+    double strain = 0;
+    std::vector<int64_t> lower, counts;
+  };
+  std::optional<RigidSizes> takeRigidSizes() { return std::exchange(rigidSizes_, std::nullopt); }
   const GapProfileSeries& profiles() const { return profiles_; }  // one per sample
 
   const Scene& scene() const { return scene_; }
@@ -116,8 +125,8 @@ class Simulation {
   int64_t prepSteps_ = 0;   // all preparation steps
   int64_t phaseSteps_ = 0;  // steps in the current preparation phase
   double settleSpeed_ = 0;
-  double prepWatched_ = 0;     // progress only (not checkpointed): the last check's value
-  double prepStepsLeft_ = -1;  // its estimate of the preparation steps left; < 0: none
+  double prepWatched_ = 0;         // progress only (not checkpointed): the last check's value
+  double prepStepsLeft_ = -1;      // its estimate of the preparation steps left; < 0: none
   ContactPower contactsLagged_;    // sum of lagged contact powers over the shear
   ContactPower contactsAtSample_;  // exact contact-power total at the last sample
   IntervalSums interval_;
@@ -127,6 +136,7 @@ class Simulation {
   int64_t preshearEndStep_ = 0;  // the pre-shear covers the shear steps before this one
   bool holdGap_ = false;         // relaxation of a direct start: the gap stays as placed
   std::vector<Sample> samples_;
+  std::optional<RigidSizes> rigidSizes_;  // not checkpointed: written to the log at once
   GapProfileSeries profiles_;
   std::vector<std::string> warnings_;
 };

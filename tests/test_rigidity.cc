@@ -8,7 +8,13 @@
 #include <random>
 #include <set>
 
+#include <unistd.h>
+
+#include <filesystem>
+
 #include "engine/analysis/rigidity.h"
+#include "engine/io/observable_log.h"
+#include "engine/run/run.h"
 #include "engine/simulation.h"
 #include "test_support.h"
 
@@ -479,6 +485,13 @@ TEST(Rigidity, SampleKeysOnlyWhereTheSceneAsksAndEqualToTheSnapshotAnalysis) {
     EXPECT_EQ(s.rigid_clusters, double(r.clustersWithAtLeast(3)));
     EXPECT_DOUBLE_EQ(s.rigid_largest_share, r.largestShare());
     EXPECT_EQ(s.rigid_spanning, r.spanning() ? 1.0 : 0.0);
+    const auto snap = sim.snapshot();
+    const double turn = rigidRotation(
+        r, {snap->x, snap->y, snap->vx, snap->vy, snap->kind, snap->Lx}, sc.gammaDot());
+    if (std::isnan(turn))
+      EXPECT_TRUE(std::isnan(s.rigid_rotation));
+    else
+      EXPECT_NEAR(s.rigid_rotation, turn, 1e-9) << "engine order and snapshot order agree";
     EXPECT_EQ(r.freeDisks, 150);
     EXPECT_EQ(r.independent + r.redundantBars, [&] {
       int64_t bars = 0;  // every kept contact's bars are either independent or redundant
@@ -495,6 +508,99 @@ TEST(Rigidity, SampleKeysOnlyWhereTheSceneAsksAndEqualToTheSnapshotAnalysis) {
   off.finishPreparation();
   off.advance(off.shearSteps());
   for (const Sample& s : off.samples()) EXPECT_TRUE(std::isnan(s.rigid_spanning));
+}
+
+// ---- cluster kinematics and sizes ----------------------------------------------------------
+
+// A result with the given cluster of each particle (-1: none), all particles free disks.
+RigidityResult withClusters(const std::vector<int32_t>& cluster) {
+  RigidityResult r;
+  r.cluster = cluster;
+  int32_t count = 0;
+  for (int32_t c : cluster) count = std::max(count, c + 1);
+  r.clusters.resize(count);
+  for (int32_t c : cluster)
+    if (c >= 0) ++r.clusters[c].disks;
+  r.excluded.assign(cluster.size(), 0);
+  return r;
+}
+
+TEST(Rigidity, ABlockTurningAtOmegaIsMeasuredAgainstTheAffineSpinAcrossTheSeam) {
+  const double Lx = 10, gammaDot = 0.4, omega = 0.3, Vx = 1.5, Vy = -0.2;
+  std::vector<double> x, y, vx, vy;
+  std::vector<int32_t> cluster;
+  for (int a = 0; a < 4; ++a)  // a 4 x 3 block whose x straddles the seam at 0 = Lx
+    for (int b = 0; b < 3; ++b) {
+      const double px = -1.5 + a, py = 2.0 + b;  // relative to the block's centre (0, 3)
+      x.push_back(px < 0 ? px + Lx : px);
+      y.push_back(py);
+      vx.push_back(Vx - omega * (py - 3.0));
+      vy.push_back(Vy + omega * px);
+      cluster.push_back(0);
+    }
+  for (int a = 0; a < 5; ++a) {  // a small cluster that spins wildly: below the size cut
+    x.push_back(5 + a);
+    y.push_back(7);
+    vx.push_back(0);
+    vy.push_back(100.0 * a);
+    cluster.push_back(1);
+  }
+  const std::vector<uint8_t> kind(x.size(), uint8_t(Kind::Free));
+  const RigidityResult r = withClusters(cluster);
+  EXPECT_NEAR(rigidRotation(r, {x, y, vx, vy, kind, Lx}, gammaDot, 10),
+              (omega + gammaDot / 2) / gammaDot, 1e-12);
+  EXPECT_TRUE(std::isnan(rigidRotation(r, {x, y, vx, vy, kind, Lx}, gammaDot, 20)))
+      << "no cluster is large enough";
+  // Turning with the flow's vorticity reads 0.
+  for (size_t i = 0; i < 12; ++i) {
+    const double px = std::remainder(x[i] - 0.0, Lx) + 0.0, py = y[i] - 3.0;
+    vx[i] = Vx + (gammaDot / 2) * py;
+    vy[i] = Vy - (gammaDot / 2) * px;
+  }
+  EXPECT_NEAR(rigidRotation(r, {x, y, vx, vy, kind, Lx}, gammaDot, 10), 0.0, 1e-12);
+}
+
+TEST(Rigidity, ClusterSizesAreCountedInBinsOfPowersOfTwo) {
+  std::vector<int32_t> cluster;
+  int id = 0;
+  for (int size : {40, 9, 5, 3, 3, 2}) {
+    for (int k = 0; k < size; ++k) cluster.push_back(id);
+    ++id;
+  }
+  cluster.push_back(-1);  // a floppy disk
+  std::vector<int64_t> lower;
+  const std::vector<int64_t> counts = clusterSizeHistogram(withClusters(cluster), lower);
+  EXPECT_EQ(lower, (std::vector<int64_t>{3, 4, 8, 16, 32}));
+  EXPECT_EQ(counts, (std::vector<int64_t>{2, 1, 1, 0, 1}));
+}
+
+TEST(Rigidity, TheLogCarriesASizeHistogramWithEachAnalysedSample) {
+  Scene sc = testing::quickScene(150, 0.5, 0.01, 0.4);
+  sc.rigidity_every = 0.1;
+  RunStart start;
+  start.folder = (std::filesystem::temp_directory_path() /
+                  ("shearlab_rigid_log_" + std::to_string(::getpid())))
+                     .string();
+  start.force = true;
+  start.threads = 1;
+  auto run = Run::create(sc, start);
+  while (!run->advance(1 << 20).done) {
+  }
+  run->checkpoint();
+  const LogContents log = readObservableLog(run->path("observables.jsonl"));
+  int histograms = 0;
+  for (const auto& e : log.events) {
+    if (e.value("event", "") != "rigid_sizes") continue;
+    ++histograms;
+    int64_t total = 0;
+    for (int64_t c : e.at("counts").get<std::vector<int64_t>>()) total += c;
+    const auto same = std::find_if(log.samples.begin(), log.samples.end(), [&](const Sample& s) {
+      return s.step == e.at("step").get<int64_t>();
+    });
+    ASSERT_NE(same, log.samples.end());
+    EXPECT_EQ(double(total), same->rigid_clusters) << "the histogram counts the sample's clusters";
+  }
+  EXPECT_EQ(histograms, 4);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "rigidity.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <stdexcept>
 
@@ -374,6 +375,63 @@ RigidityResult analyseRigidity(const RigidityInput& in) {
     }
   }
   return r;
+}
+
+double rigidRotation(const RigidityResult& r, const Kinematics& k, double gammaDot,
+                     int32_t minDisks) {
+  if (!(gammaDot != 0)) return NAN;
+  const size_t n = r.cluster.size();
+  std::vector<std::vector<size_t>> members(r.clusters.size());
+  for (size_t i = 0; i < n; ++i)
+    if (r.cluster[i] >= 0 && k.kind[i] == uint8_t(Kind::Free) &&
+        r.clusters[r.cluster[i]].disks >= minDisks)
+      members[r.cluster[i]].push_back(i);
+  double weighted = 0, weights = 0;
+  for (const auto& m : members) {
+    if (m.size() < static_cast<size_t>(std::max(minDisks, 2))) continue;
+    // Positions relative to the first member by the minimum image, then about their centre.
+    const double x0 = k.x[m[0]], y0 = k.y[m[0]];
+    std::vector<double> dx(m.size()), dy(m.size());
+    double cx = 0, cy = 0, cvx = 0, cvy = 0;
+    for (size_t a = 0; a < m.size(); ++a) {
+      double d = k.x[m[a]] - x0;
+      if (k.Lx > 0) d -= k.Lx * std::round(d / k.Lx);
+      dx[a] = d;
+      dy[a] = k.y[m[a]] - y0;
+      cx += dx[a];
+      cy += dy[a];
+      cvx += k.vx[m[a]];
+      cvy += k.vy[m[a]];
+    }
+    const double count = double(m.size());
+    cx /= count, cy /= count, cvx /= count, cvy /= count;
+    double num = 0, den = 0;
+    for (size_t a = 0; a < m.size(); ++a) {
+      const double rx = dx[a] - cx, ry = dy[a] - cy;
+      num += rx * (k.vy[m[a]] - cvy) - ry * (k.vx[m[a]] - cvx);
+      den += rx * rx + ry * ry;
+    }
+    if (!(den > 0)) continue;
+    weighted += count * (num / den + gammaDot / 2) / gammaDot;
+    weights += count;
+  }
+  return weights > 0 ? weighted / weights : NAN;
+}
+
+std::vector<int64_t> clusterSizeHistogram(const RigidityResult& r, std::vector<int64_t>& lower) {
+  int32_t largest = 0;
+  for (const RigidClusterInfo& c : r.clusters) largest = std::max(largest, c.disks);
+  lower.clear();
+  for (int64_t edge = 3; edge <= std::max(largest, 3); edge = edge == 3 ? 4 : 2 * edge)
+    lower.push_back(edge);
+  std::vector<int64_t> counts(lower.size(), 0);
+  for (const RigidClusterInfo& c : r.clusters) {
+    if (c.disks < 3) continue;
+    size_t bin = 0;
+    while (bin + 1 < lower.size() && c.disks >= lower[bin + 1]) ++bin;
+    ++counts[bin];
+  }
+  return counts;
 }
 
 }  // namespace shearlab

@@ -90,4 +90,21 @@ struct RigidityResult {
 
 RigidityResult analyseRigidity(const RigidityInput& in);
 
+// How the clusters of at least `minDisks` free disks turn: each cluster's rigid-body rotation
+// rate (least squares over its free disks' velocities about their centre, x by the minimum
+// image), relative to the affine flow's -gamma_dot / 2, in units of gamma_dot, averaged with
+// the clusters' sizes as weights. NaN when there is no such cluster (or gamma_dot is 0).
+// 0: the blocks turn with the flow's vorticity; 0.5: they do not turn at all.
+struct Kinematics {
+  const std::vector<double>&x, &y, &vx, &vy;  // per particle, the order of RigidityResult
+  const std::vector<uint8_t>& kind;
+  double Lx;
+};
+double rigidRotation(const RigidityResult& r, const Kinematics& k, double gammaDot,
+                     int32_t minDisks = 10);
+
+// Clusters of >= 3 free disks counted in bins of size [3, 4), [4, 8), [8, 16), ... up to the
+// largest: `lower` gets each bin's lowest size.
+std::vector<int64_t> clusterSizeHistogram(const RigidityResult& r, std::vector<int64_t>& lower);
+
 }  // namespace shearlab

@@ -548,7 +548,11 @@ SteadyState analyseSteadyState(const std::vector<Sample>& s, const SteadyCriteri
     return out;
   }
   const Prefix pre(s);
-  const double preEnd = preshearEnd(s), end = s.back().strain;
+  // Where the series starts: after the pre-shear, or where its first sample's interval began
+  // (a run's samples since its last edit start late).
+  const double interval = s.size() > 1 ? s[1].strain - s[0].strain : s[0].strain;
+  const double preEnd = std::max(preshearEnd(s), s.front().strain - interval),
+               end = s.back().strain;
   const double transient = detectTransientEnd(s, c.transientBlock, preEnd);
   const double window = c.minBlocks * c.errorBlock;
   // Candidates on the block test's own grid, so the first one is where (a) first passed; the

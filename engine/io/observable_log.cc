@@ -84,6 +84,10 @@ json observableDescriptions() {
        "pebble-game rigid clusters of >= 3 free disks (null unless rigidity_every)"},
       {"rigid_largest_share", "free disks in the largest rigid cluster / all free disks"},
       {"rigid_spanning", "1 if a rigid cluster contains both walls, else 0"},
+      {"rigid_rotation",
+       "rotation rate of the rigid clusters of >= 10 disks (least squares on their velocities, "
+       "size-weighted) relative to the affine -gamma_dot/2, in gamma_dot: 0 turns with the flow's "
+       "vorticity, 0.5 does not turn"},
   };
 }
 

@@ -1,4 +1,5 @@
 #include "preset.h"
+#include "schedule.h"
 
 #include <cmath>
 #include <cstdio>
@@ -134,6 +135,11 @@ std::vector<std::string> wholeSceneProblems(const Scene& s) {
   } catch (const SceneError& e) {
     problems.push_back(e.what());
   }
+  try {
+    parseSchedule(s);
+  } catch (const PresetError& e) {
+    problems.push_back(e.what());
+  }
   return problems;
 }
 
@@ -230,6 +236,8 @@ std::string sceneHash(const Scene& s) {
   json j = json::object();
   for (const auto& f : sceneFields()) {
     if (!f.affectsResults) continue;
+    // Fields added after runs were made count only when set: old runs keep their hashes.
+    if (f.hashedWhenSet && f.valueText(s) == f.defaultText()) continue;
     if (f.type == FieldType::Integer || f.type == FieldType::Number ||
         f.type == FieldType::Boolean)
       j[f.name] = f.getNumber(s);

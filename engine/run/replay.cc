@@ -68,7 +68,8 @@ ReplayReport replayRun(const std::string& sourceDir, const RunStart& startIn) {
   ReplayReport report;
   report.folder = run->folder();
   for (const json& e : log.events) {
-    if (e.value("event", "") != "set") continue;
+    // The replayed scene's own schedule makes the "schedule" edits again.
+    if (e.value("event", "") != "set" || e.value("source", "") == "schedule") continue;
     const bool inShear = e.value("phase", "shear") == "shear" || e.value("phase", "") == "done";
     const int64_t at = inShear ? e.value("step", int64_t(0)) : e.value("prep_step", int64_t(0));
     if (auto bad = stepTo(*run, inShear, at)) {

@@ -241,6 +241,7 @@ std::unique_ptr<Run> Run::create(const Scene& scene, const RunStart& start) {
   run->startedAt_ = run->lastCheckpointAt_ = nowSeconds();
   run->trajectoryContacts_ = start.dumpContacts;
   run->startTrajectory(start.dumpEvery, false);
+  run->schedule_ = parseSchedule(scene);
   return run;
 }
 
@@ -279,6 +280,11 @@ std::unique_ptr<Run> Run::resume(const std::string& folder, bool force, int thre
   run->lastCheckpointWhere_ = run->path("checkpoint.bin");
   run->startedAt_ = run->lastCheckpointAt_ = nowSeconds();
   run->startTrajectory(dumpEvery, true);
+  run->schedule_ = parseSchedule(run->sim_->scene());
+  run->skipScheduleDone();
+  run->lastEditStrain_ = run->schedule_.empty() || run->nextScheduled_ == 0
+                             ? 0.0
+                             : run->schedule_[run->nextScheduled_ - 1].strain;
   return run;
 }
 
@@ -317,9 +323,16 @@ RunEvents Run::advance(int64_t maxSteps) {
         return events;
       }
       log_->write(s);
+      if (auto sizes = sim_->takeRigidSizes())
+        log_->writeEvent({{"event", "rigid_sizes"},
+                          {"step", sizes->step},
+                          {"strain", sizes->strain},
+                          {"bin_lower", sizes->lower},
+                          {"counts", sizes->counts}});
       ++events.samples;
       stopIfSteady(events);
     }
+    applyScheduleIfDue();
     frameIfDue();
     trajectoryIfDue();
     keepIfDue();
@@ -336,12 +349,12 @@ RunEvents Run::advance(int64_t maxSteps) {
 // blocks; the first time it holds, the shear ends at this sample.
 void Run::stopIfSteady(RunEvents& events) {
   const Scene& scene = sim_->scene();
-  if (!scene.until_steady || sim_->inPreshear()) return;
+  if (!scene.until_steady || sim_->inPreshear() || nextScheduled_ < schedule_.size()) return;
   const SteadyCriteria c = criteriaOf(scene);
   if (nextSteadyCheck_ == 0) nextSteadyCheck_ = scene.preshear_strain + c.minBlocks * c.errorBlock;
   if (sim_->strain() + 1e-9 < nextSteadyCheck_) return;
   nextSteadyCheck_ = sim_->strain() + c.errorBlock;
-  if (!analyseSteadyState(sim_->samples(), c).reached) return;
+  if (!analyseSteadyState(samplesSinceLastEdit(), c).reached) return;
   sim_->stopShear();
   events.steadyReached = true;
   if (onMessage) {
@@ -389,6 +402,35 @@ void Run::setParameter(const std::string& field, const json& value, const std::s
                     {"new", all.at(field)},
                     {"source", source},
                     {"scene_hash", sceneHash(next)}});
+}
+
+bool shearing(const Simulation& sim);
+
+std::vector<Sample> Run::samplesSinceLastEdit() const {
+  if (lastEditStrain_ <= 0) return sim_->samples();
+  std::vector<Sample> since;
+  for (const Sample& s : sim_->samples())
+    if (s.strain > lastEditStrain_ + 1e-12) since.push_back(s);
+  return since;
+}
+
+void Run::skipScheduleDone() {
+  nextScheduled_ = 0;
+  if (!shearing(*sim_)) return;
+  while (nextScheduled_ < schedule_.size() &&
+         schedule_[nextScheduled_].strain <= sim_->strain() + 1e-12)
+    ++nextScheduled_;
+}
+
+void Run::applyScheduleIfDue() {
+  while (nextScheduled_ < schedule_.size() && shearing(*sim_) &&
+         sim_->strain() + 1e-12 >= schedule_[nextScheduled_].strain) {
+    const ScheduledEdit& e = schedule_[nextScheduled_++];
+    setParameter(e.field, e.value, "schedule");
+    if (onMessage)
+      onMessage("shearlab: schedule: " + e.field + " = " + e.value.dump() + " at strain " +
+                std::to_string(sim_->strain()));
+  }
 }
 
 void Run::setFrames(std::unique_ptr<SnapshotSink> sink, double everyStrain) {
@@ -442,7 +484,8 @@ void Run::finishFrames() {
 RunResult Run::finish() {
   RunResult r;
   const Scene& scene = sim_->scene();
-  r.steady = analyseSteadyState(sim_->samples(), criteriaOf(scene));
+  // The steady state of the parameters the run ends with: what followed their last change.
+  r.steady = analyseSteadyState(samplesSinceLastEdit(), criteriaOf(scene));
   r.cost.wallSeconds = wallSeconds();
   r.cost.prepSteps = sim_->prepSteps();
   r.cost.shearSteps = sim_->state().step;

@@ -14,6 +14,7 @@
 
 #include "../analysis/steady_state.h"
 #include "../io/observable_log.h"
+#include "../io/schedule.h"
 #include "../io/summary.h"
 #include "../io/trajectory.h"
 #include "../scene.h"
@@ -144,6 +145,11 @@ class Run {
     double lastEditStrain = 0;
   };
   void keepIfDue();
+  void applyScheduleIfDue();
+  void skipScheduleDone();  // edits at or before the present strain are in the scene already
+  std::vector<Sample> samplesSinceLastEdit() const;
+  std::vector<ScheduledEdit> schedule_;
+  size_t nextScheduled_ = 0;
   std::vector<KeptState> kept_;  // oldest first
   int keepCount_ = 0;
   double keepEveryStrain_ = 0, nextKeepStrain_ = 0;

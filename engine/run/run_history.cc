@@ -106,6 +106,7 @@ void Run::rewind(int k) {
   }
   nextSteadyCheck_ = 0;
   lastEditStrain_ = to.lastEditStrain;
+  skipScheduleDone();
   nextKeepStrain_ = to.point.strain + keepEveryStrain_;
 }
 
@@ -137,6 +138,8 @@ std::unique_ptr<Run> Run::branch(const std::string& folder) const {
                            {"scene_hash", sceneHash(sim_->scene())}});
   child->priorSeconds_ = wallSeconds();
   child->lastEditStrain_ = lastEditStrain_;
+  child->schedule_ = schedule_;
+  child->nextScheduled_ = nextScheduled_;
   child->startedAt_ = child->lastCheckpointAt_ =
       std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
   child->trajectoryContacts_ = trajectoryContacts_;
