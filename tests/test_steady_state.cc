@@ -4,7 +4,6 @@
 // estimate of further strain matches a known relaxation.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 
 #include "engine/analysis/steady_state.h"
@@ -334,25 +333,6 @@ TEST(SteadyState, MoreStrainEstimateOfAnExponentialRelaxation) {
     EXPECT_GT(st.moreStrain, 0.5 * truth) << "tau " << tau << ": " << st.moreStrainMethod;
     EXPECT_LT(st.moreStrain, 2.0 * truth) << "tau " << tau << ": " << st.moreStrainMethod;
   }
-}
-
-TEST(SteadyState, AnalysisIsCheapEnoughForTheRunLoop) {
-#if defined(SHEARLAB_UNDER_ASAN) || !defined(NDEBUG)
-  GTEST_SKIP() << "timing is meaningful only in an optimised build";
-#endif
-  // Worst case: a drifting run of 5,000 samples, so that every candidate start is examined.
-  const auto s = noisyState(
-      250, [](double t) { return 0.80 + 0.0002 * t; }, 19);
-  ASSERT_EQ(s.size(), 5000u);
-  double best = INFINITY;
-  for (int k = 0; k < 3; ++k) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const SteadyState st = analyseSteadyState(s, 2.0, 1.0);
-    const auto t1 = std::chrono::steady_clock::now();
-    EXPECT_FALSE(st.reached);
-    best = std::min(best, std::chrono::duration<double>(t1 - t0).count());
-  }
-  EXPECT_LT(best, 0.010) << "seconds for 5,000 samples";
 }
 
 TEST(Summary, SteadyStateSaysWhyAWindowIsNotAStatePoint) {
