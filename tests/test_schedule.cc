@@ -40,14 +40,27 @@ std::vector<nlohmann::json> scheduleEvents(const std::string& folder) {
   return found;
 }
 
-TEST(Schedule, EditsApplyOnceAsTheStrainPassesThemAndTheSummaryJudgesTheLastStage) {
+RunStart startIn(const std::string& name) {
   RunStart start;
-  start.folder = scratch("whole");
+  start.folder = scratch(name);
   start.threads = 1;
+  return start;
+}
+
+// The staged scene run to its end in `start.folder`, final files written.
+RunResult runToEnd(const RunStart& start, std::unique_ptr<Run>* keep = nullptr) {
   auto run = Run::create(staged(), start);
   while (!run->advance(1 << 20).done) {
   }
-  const RunResult result = run->finish();
+  RunResult r = run->finish();
+  if (keep) *keep = std::move(run);
+  return r;
+}
+
+TEST(Schedule, EditsApplyOnceAsTheStrainPassesThemAndTheSummaryJudgesTheLastStage) {
+  const RunStart start = startIn("whole");
+  std::unique_ptr<Run> run;
+  const RunResult result = runToEnd(start, &run);
   const auto events = scheduleEvents(start.folder);
   ASSERT_EQ(events.size(), 2u);
   const double strainPerStep = staged().gammaDot() * staged().dt();
@@ -61,9 +74,7 @@ TEST(Schedule, EditsApplyOnceAsTheStrainPassesThemAndTheSummaryJudgesTheLastStag
 }
 
 TEST(Schedule, AResumedOrRewoundRunAppliesEachEditOnce) {
-  RunStart start;
-  start.folder = scratch("resumed");
-  start.threads = 1;
+  const RunStart start = startIn("resumed");
   {
     auto run = Run::create(staged(), start);
     run->keepRewindPoints(4, 0.25);
@@ -86,13 +97,8 @@ TEST(Schedule, AResumedOrRewoundRunAppliesEachEditOnce) {
 }
 
 TEST(Schedule, AReplayReproducesAStagedRun) {
-  RunStart start;
-  start.folder = scratch("replayed");
-  start.threads = 1;
-  auto run = Run::create(staged(), start);
-  while (!run->advance(1 << 20).done) {
-  }
-  run->finish();
+  const RunStart start = startIn("replayed");
+  runToEnd(start);
   RunStart again = start;
   again.folder = scratch("replay");
   const ReplayReport r = replayRun(start.folder, again);
