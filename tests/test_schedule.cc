@@ -59,7 +59,7 @@ RunResult runToEnd(const RunStart& start, std::unique_ptr<Run>* keep = nullptr) 
 
 TEST(Schedule, EditsApplyOnceAsTheStrainPassesThemAndTheSummaryJudgesTheLastStage) {
   const RunStart start = startIn("whole");
-  std::unique_ptr<Run> run;
+  std::unique_ptr<shearlab::Run> run;
   const RunResult result = runToEnd(start, &run);
   const auto events = scheduleEvents(start.folder);
   ASSERT_EQ(events.size(), 2u);
