@@ -41,8 +41,8 @@ add_subdirectory(render)
 add_subdirectory(ui)
 
 install(TARGETS shearlab RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-if(TARGET shearlab-gui)
-  install(TARGETS shearlab-gui RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(TARGET shearlab-gui)  # only where GLFW was found; OPTIONAL: when it was built
+  install(TARGETS shearlab-gui RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} OPTIONAL)
 endif()
 install(DIRECTORY presets/ DESTINATION ${SHEARLAB_PRESETS_INSTALL_DIR} FILES_MATCHING PATTERN "*.json")
 

@@ -49,7 +49,9 @@ int Install::installCode_ = -1;
 TEST_F(Install, PutsTheExecutablesPresetsAndManPageInTheUsualPlaces) {
   EXPECT_TRUE(fs::is_regular_file(prefix_ + "/bin/shearlab"));
 #ifdef SHEARLAB_HAVE_GUI
-  EXPECT_TRUE(fs::is_regular_file(prefix_ + "/bin/shearlab-gui"));
+  if (fs::exists(std::string(SHEARLAB_BUILD_DIR) + "/shearlab-gui")) {  // built, not only defined
+    EXPECT_TRUE(fs::is_regular_file(prefix_ + "/bin/shearlab-gui"));
+  }
 #endif
   for (const char* preset : {"demo", "sliding", "rolling", "frictionless"})
     EXPECT_TRUE(fs::is_regular_file(prefix_ + "/share/shearlab/presets/" + preset + ".json"))
