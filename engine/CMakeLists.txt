@@ -40,6 +40,7 @@ target_link_libraries(shearlab_io PUBLIC shearlab_engine nlohmann_json::nlohmann
 # final files), driven by `shearlab run` and by the interactive engine thread alike.
 add_library(shearlab_run STATIC
   run/engine_thread.cc
+  run/estimate.cc
   run/run.cc
   run/replay.cc
   run/run_history.cc

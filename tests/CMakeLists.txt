@@ -21,6 +21,7 @@ add_executable(shearlab_tests
   test_regression.cc
   test_run.cc
   test_schedule.cc
+  test_estimate.cc
   test_stability.cc
   test_startup.cc
   test_steady_state.cc

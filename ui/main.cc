@@ -7,6 +7,7 @@
 #include "analyse_command.h"
 #include "cli_args.h"
 #include "engine/version.h"
+#include "estimate_command.h"
 #include "gui_launcher.h"
 #include "plot_command.h"
 #include "render_command.h"
@@ -31,6 +32,8 @@ const char kHelp[] =
     "      one picture of a saved state (its contacts from STATE.contacts if present)\n"
     "  gui [PRESET | RUN_DIR] [--out DIR] [--script FILE]\n"
     "      the interactive workbench: watch the flow, change mu_p or J live, rewind, branch\n"
+    "  estimate PRESET [--set key=value]... [--threads N]\n"
+    "      what a run will cost before it starts: steps, wall time here, memory\n"
     "  replay RUN_DIR [--out DIR]\n"
     "      the run again headless with its logged edits (window, script); every sample checked\n"
     "  plot RUN_DIR [--out FILE.png] [--size WxH]\n"
@@ -80,6 +83,7 @@ Command commandNamed(const std::string& name) {
   if (name == "schema") return shearlab::schemaCommand;
   if (name == "gui") return shearlab::guiCommand;
   if (name == "replay") return shearlab::replayCommand;
+  if (name == "estimate") return shearlab::estimateCommand;
   if (name == "version") return versionCommand;
 #ifdef SHEARLAB_HAVE_PLOT
   if (name == "plot") return shearlab::plotCommand;

@@ -20,6 +20,7 @@
 #include "engine/checkpoint.h"
 #include "engine/io/preset.h"
 #include "engine/prepare.h"
+#include "engine/run/estimate.h"
 #include "engine/run/run.h"
 #include "engine/simulation.h"
 #include "preset_lookup.h"
@@ -243,6 +244,15 @@ int RunCommand::finish() {
   return kExitOk;
 }
 
+// Long runs say what they will cost before any work (`shearlab estimate` for any run).
+static void printEstimateIfLong(const Scene& scene, int threads) {
+  constexpr double kLongParticleSteps = 2e9;  // about a minute on one core
+  const CostEstimate rough = estimateCost(scene, 2e7, threads);
+  if (double(rough.prepSteps + rough.shearSteps) * rough.grains < kLongParticleSteps) return;
+  const CostEstimate e = estimateCost(scene, measureRateOneThread(scene), threads);
+  std::fprintf(stderr, "shearlab: estimate: %s\n", describeCost(e).c_str());
+}
+
 int RunCommand::execute() {
   try {
     if (opt_.resume.empty()) {
@@ -262,6 +272,7 @@ int RunCommand::execute() {
       start.dumpEvery = opt_.dumpEvery;
       start.dumpContacts = opt_.dumpContacts;
       run_ = Run::create(scene, start);
+      printEstimateIfLong(run_->scene(), run_->simulation().threads());
     } else {
       run_ = Run::resume(opt_.out, opt_.force, opt_.threads);
     }

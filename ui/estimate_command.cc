@@ -1,0 +1,53 @@
+#include "estimate_command.h"
+
+#include <omp.h>
+
+#include <cstdio>
+
+#include "cli_args.h"
+#include "engine/io/preset.h"
+#include "engine/run/estimate.h"
+#include "engine/simulation.h"
+#include "preset_lookup.h"
+#include "run_command.h"
+
+namespace shearlab {
+
+int estimateCommand(const std::vector<std::string>& args) {
+  std::string preset;
+  std::vector<std::string> sets;
+  int threads = 0;
+  double rate = 0;
+  ArgParser parser("estimate", "shearlab estimate PRESET [--set KEY=VALUE]... [--threads N]",
+                   "what a run will cost before it starts: steps, wall time here, memory");
+  parser.positional("PRESET", "a preset file or name (as shearlab run takes it)", &preset)
+      .option("--set", "KEY=VALUE", "override a preset field (repeatable)",
+              [&](const std::string& v) { sets.push_back(v); })
+      .option("--threads", "N", "threads (default: as shearlab run would choose)",
+              [&](const std::string& v) { threads = parseInteger("--threads", v, 1, 256); })
+      .option("--rate", "PARTICLE_STEPS_PER_S",
+              "one thread's rate instead of measuring it here (about 0.5 s)",
+              [&](const std::string& v) { rate = parseNumber("--rate", v, 1, 1e12, "a rate"); })
+      .epilog(
+          "The rate is measured on a copy of the scene with at most 400 disks: the cost per "
+          "particle-step hardly depends on N (docs/benchmarks.md).");
+  return runParsed(parser, args, [&] {
+    Scene scene;
+    try {
+      scene = loadPreset(resolvePreset(preset));
+      for (const auto& s : sets) applyOverride(scene, s);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "shearlab estimate: %s\n", e.what());
+      return int(kExitBadInput);
+    }
+    CostEstimate first = estimateCost(scene, 1, 1);
+    if (threads == 0)
+      threads = recommendedThreads(static_cast<size_t>(first.grains), omp_get_max_threads());
+    if (rate == 0) rate = measureRateOneThread(scene);
+    const CostEstimate e = estimateCost(scene, rate, threads);
+    std::printf("shearlab estimate: %s: %s\n", scene.name.c_str(), describeCost(e).c_str());
+    return int(kExitOk);
+  });
+}
+
+}  // namespace shearlab
