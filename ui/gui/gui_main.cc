@@ -11,6 +11,7 @@
 
 #include "engine/io/preset.h"
 #include "engine/run/engine_thread.h"
+#include "engine/run/estimate.h"
 #include "frame_stats.h"
 #include "gui_script.h"
 #include "ui/cli_args.h"
@@ -84,6 +85,11 @@ int runGui(GuiOptions& o) {
   if (o.threads == 0) o.threads = std::max(1, omp_get_max_threads() - 1);  // one core draws
   std::unique_ptr<Run> run = openRun(o);
   std::fprintf(stderr, "shearlab gui: %s writes %s\n", o.source.c_str(), run->folder().c_str());
+  if (!fs::is_directory(o.source)) {  // what the run will cost if left to the end
+    const CostEstimate e =
+        estimateCost(run->scene(), measureRateOneThread(run->scene(), 0.15), o.threads);
+    std::fprintf(stderr, "shearlab gui: estimate to the end: %s\n", describeCost(e).c_str());
+  }
   // Mesa's software rasterizer starts a thread per core; the engine's threads need them. The
   // window keeps to the core it draws on (unless LP_NUM_THREADS says otherwise).
   const int spare = std::max(0, omp_get_num_procs() - o.threads - 1);
