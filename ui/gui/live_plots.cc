@@ -65,7 +65,8 @@ void LivePlots::update(const EngineStatus& st, double now, double every) {
     points_.push_back(p);
 }
 
-void LivePlots::draw(float width, float height) const {
+void LivePlots::draw(float width, float height, Glyphs g) const {
+  const auto title = [g](const char* text) { return withSymbols(text, g); };
   static const std::vector<Sample> none;
   const std::vector<Sample>& h = history_ ? *history_ : none;
   const std::vector<float> strain = column(h, &Sample::strain);
@@ -82,16 +83,16 @@ void LivePlots::draw(float width, float height) const {
   };
   const float w = (width - 6 * ImGui::GetStyle().ItemSpacing.x) / 6, hh = height;
   const ImVec2 size(w, hh);
-  drawLinePlot("mu", strain, {{"mu", column(h, &Sample::mu), kBlue}}, window, mean("mu", kBlue),
-               size, from_);
+  drawLinePlot(title("{mu}").c_str(), strain, {{title("{mu}"), column(h, &Sample::mu), kBlue}},
+               window, mean("mu", kBlue), size, from_);
   ImGui::SameLine();
-  drawLinePlot("phi", strain, {{"phi", column(h, &Sample::phi), kGreen}}, window,
-               mean("phi", kGreen), size, from_);
+  drawLinePlot(title("{phi}").c_str(), strain, {{title("{phi}"), column(h, &Sample::phi), kGreen}},
+               window, mean("phi", kGreen), size, from_);
   ImGui::SameLine();
-  drawLinePlot("chi", strain, {{"chi", column(h, &Sample::chi), kOrange}}, window,
-               mean("chi", kOrange), size, from_);
+  drawLinePlot(title("{chi}").c_str(), strain, {{title("{chi}"), column(h, &Sample::chi), kOrange}},
+               window, mean("chi", kOrange), size, from_);
   ImGui::SameLine();
-  drawLinePlot("L", strain,
+  drawLinePlot("fluct.", strain,
                {{"L", column(h, &Sample::L), kBlack}, {"L_R", column(h, &Sample::L_R), kPurple}},
                window, mean("L", kBlack), size, from_);
   ImGui::SameLine();
@@ -107,8 +108,8 @@ void LivePlots::draw(float width, float height) const {
     phi.push_back({p.J.mean, p.phi.mean, p.phi.error, kGreen});
   }
   ImGui::BeginGroup();
-  drawScatterPlot("mu(J), log J", mu, ImVec2(w, hh / 2 - 2));
-  drawScatterPlot("phi(J), log J", phi, ImVec2(w, hh / 2 - 2));
+  drawScatterPlot(title("{mu}(J), log J").c_str(), mu, ImVec2(w, hh / 2 - 2));
+  drawScatterPlot(title("{phi}(J), log J").c_str(), phi, ImVec2(w, hh / 2 - 2));
   ImGui::EndGroup();
 }
 

@@ -9,6 +9,7 @@
 
 #include "engine/analysis/steady_state.h"
 #include "engine/run/engine_thread.h"
+#include "render/fonts.h"
 
 namespace shearlab {
 
@@ -22,7 +23,7 @@ class LivePlots {
  public:
   // Takes the engine's history; re-judges the steady state at most every `everySeconds`.
   void update(const EngineStatus& status, double nowSeconds, double everySeconds = 0.5);
-  void draw(float width, float height) const;
+  void draw(float width, float height, Glyphs glyphs) const;
   const std::optional<SteadyState>& steady() const { return steady_; }
   const std::vector<SteadyPoint>& points() const { return points_; }
   double judgedFrom() const { return from_; }

@@ -82,15 +82,15 @@ bool fieldWidget(const FieldSpec& f, const Scene& scene, nlohmann::json& out) {
 }
 
 // The two knobs of the study, as logarithmic sliders: applied when the slider is let go.
-void studySlider(EngineThread& engine, const Scene& scene, const char* field, const char* label,
-                 double lo, double hi) {
+void studySlider(EngineThread& engine, const Scene& scene, const char* field,
+                 const std::string& label, double lo, double hi) {
   const FieldSpec* f = findField(field);
   if (!f) return;
   static double dragging[2] = {NAN, NAN};
   double& held = dragging[std::string(field) == "J" ? 1 : 0];
   double v = std::isnan(held) ? f->getNumber(scene) : held;
   ImGui::SetNextItemWidth(-ImGui::GetFontSize() * 9);
-  ImGui::SliderScalar(label, ImGuiDataType_Double, &v, &lo, &hi, "%.4g",
+  ImGui::SliderScalar(label.c_str(), ImGuiDataType_Double, &v, &lo, &hi, "%.4g",
                       ImGuiSliderFlags_Logarithmic);
   tooltip(*f);
   if (ImGui::IsItemActive()) held = v;
@@ -106,7 +106,7 @@ void drawParametersPanel(PanelContext& c) {
   if (!c.status.scene) return;
   const Scene& live = *c.status.scene;
   const Scene& next = c.status.nextScene ? *c.status.nextScene : live;
-  studySlider(c.engine, live, "mu_p", "friction mu_p", 0.0, 10.0);
+  studySlider(c.engine, live, "mu_p", withSymbols("friction {mu}_p", c.glyphs), 0.0, 10.0);
   studySlider(c.engine, live, "J", "viscous number J", 1e-5, 0.5);
   if (!c.status.waitingForReset.empty()) {
     std::string waiting;

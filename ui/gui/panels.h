@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/run/engine_thread.h"
+#include "render/fonts.h"
 #include "view_state.h"
 
 namespace shearlab {
@@ -29,6 +30,7 @@ struct PanelContext {
   int& stepsPerFrame;
   std::string& branchFolder;
   std::string& presetSavePath;
+  Glyphs glyphs;  // what the font draws: Greek labels or their ASCII names
 };
 
 // The presets in `dir` (*.json), sorted by name, with their descriptions.

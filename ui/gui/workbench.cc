@@ -56,7 +56,7 @@ Workbench::Workbench(GlfwWindow& window, EngineThread& engine, std::string prese
   ImGui::SetCurrentContext(gui_);
   ImGui::GetIO().IniFilename = nullptr;  // the layout is fixed; nothing to remember
   ImGui::StyleColorsLight();
-  addShearlabFont(*ImGui::GetIO().Fonts, 14.0f);  // Greek letters if DejaVu Sans is installed
+  addShearlabFont(*ImGui::GetIO().Fonts, 14.0f, &glyphs_);  // Greek if DejaVu Sans is there
   ImGui_ImplGlfw_InitForOpenGL(window_.handle(), true);
   ImGui_ImplOpenGL3_Init("#version 130");
   engine_.setSnapshotInterval(1.0 / 30);
@@ -178,9 +178,9 @@ void Workbench::drawPanels(const Areas& a, const Snapshot& snap, const EngineSta
     branchFolder_ = freeBranchFolder(st.folder);
     branchGeneration_ = st.runGeneration;
   }
-  PanelContext c{engine_,        st,       snap,           view_,
-                 recorder_,      presets_, stepsPerFrame_, branchFolder_,
-                 presetSavePath_};
+  PanelContext c{engine_,         st,       snap,           view_,
+                 recorder_,       presets_, stepsPerFrame_, branchFolder_,
+                 presetSavePath_, glyphs_};
   const ImGuiWindowFlags fixed =
       ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse;
   ImGui::SetNextWindowPos(ImVec2(a.sideX, 0));
@@ -214,7 +214,7 @@ void Workbench::drawPanels(const Areas& a, const Snapshot& snap, const EngineSta
     ImGui::TextDisabled("not steady yet: too few samples since strain %.2f", plots_.judgedFrom());
   }
   const ImVec2 room = ImGui::GetContentRegionAvail();
-  plots_.draw(room.x, room.y);
+  plots_.draw(room.x, room.y, glyphs_);
   ImGui::End();
 }
 

@@ -10,6 +10,7 @@
 #include "gui_script.h"
 #include "live_plots.h"
 #include "panels.h"
+#include "render/fonts.h"
 #include "view_cache.h"
 #include "view_state.h"
 #include "window_recorder.h"
@@ -65,6 +66,7 @@ class Workbench : public ScriptTarget {
   ImGuiContext* gui_ = nullptr;
   ViewState view_;
   LivePlots plots_;
+  Glyphs glyphs_ = Glyphs::Ascii;  // what the panels' font can draw
   WindowRecorder recorder_;
   std::vector<PresetEntry> presets_;
   int stepsPerFrame_ = 0;
