@@ -12,7 +12,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 what=${1:-all}
 jobs=$(nproc 2>/dev/null || echo 2)
-configure_flags=(-DSHEARLAB_OFFSCREEN=OFF -DSHEARLAB_BENCH=OFF)
+# The window's tests run in the Release suite: under ASan, Mesa's and X's own leaks would fail them.
+configure_flags=(-DSHEARLAB_OFFSCREEN=OFF -DSHEARLAB_BENCH=OFF -DSHEARLAB_GUI_TESTS=OFF)
 targets=(--target shearlab shearlab_tests shearlab_regression_reference)
 
 asan_dir=${ASAN_DIR:-build-asan}

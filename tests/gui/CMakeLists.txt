@@ -1,4 +1,8 @@
 # The window under a virtual display (xvfb-run): a scripted session, its screenshots and log.
+option(SHEARLAB_GUI_TESTS "Window tests under xvfb-run (off in the sanitizer builds)" ON)
+if(NOT SHEARLAB_GUI_TESTS)
+  return()
+endif()
 if(NOT TARGET shearlab-gui)
   message(STATUS "tests/gui: no shearlab-gui, window tests not built")
   return()
