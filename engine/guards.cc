@@ -16,15 +16,11 @@ namespace {
 std::string where(const Simulation& sim) {
   std::ostringstream m;
   m.precision(6);
-  if (sim.phase() == Phase::Shear || sim.phase() == Phase::Done)
+  if (sim.shearing())
     m << " at shear step " << sim.state().step << " (strain " << sim.strain() << ")";
   else
     m << " at preparation step " << sim.prepSteps() << " (" << phaseName(sim.phase()) << ")";
   return m.str();
-}
-
-bool shearing(const Simulation& sim) {
-  return sim.phase() == Phase::Shear || sim.phase() == Phase::Done;
 }
 
 // The first samples of the shear (a chattering network is sparse at some instants, so one
@@ -169,7 +165,7 @@ std::optional<std::string> checkState(const Simulation& sim) {
   if (auto bad = nonFiniteContact(sim)) return bad;
   if (auto bad = nonFiniteWall(sim)) return bad;
   // Preparation may start from large overlaps and an arbitrary gap: only finiteness counts.
-  if (!shearing(sim)) return std::nullopt;
+  if (!sim.shearing()) return std::nullopt;
   if (auto bad = excessiveOverlap(sim)) return bad;
   if (auto bad = runawayOrEscape(sim)) return bad;
   if (stabilityCheckDue(sim)) return checkStability(sim);
@@ -196,7 +192,7 @@ StabilityEstimate explicitStability(const Simulation& sim, int iterations) {
     }
   // In the pre-shear the packing follows the wall affinely: that mode is soft by construction
   // (Simulation::setTopWallDrag), and relative to it the wall is as good as fixed.
-  const bool wallMoves = (shearing(sim) && !sim.inPreshear()) || sim.phase() == Phase::Relax;
+  const bool wallMoves = (sim.shearing() && !sim.inPreshear()) || sim.phase() == Phase::Relax;
   const double ww = wallMoves && s.walls.drag > 0 ? 1 / std::sqrt(s.walls.drag) : 0.0;
 
   std::vector<double> v(3 * n + 1, 0.0), g(3 * n + 1, 0.0);
@@ -254,7 +250,7 @@ StabilityEstimate explicitStability(const Simulation& sim, int iterations) {
 }
 
 std::optional<std::string> checkStability(const Simulation& sim) {
-  if (!shearing(sim)) return std::nullopt;
+  if (!sim.shearing()) return std::nullopt;
   const StabilityEstimate st = explicitStability(sim);
   if (!(st.dtLambda > 2)) return std::nullopt;
   const Scene& sc = sim.scene();

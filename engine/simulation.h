@@ -38,6 +38,8 @@ class Simulation {
 
   void step();  // one step of the current phase; phase changes happen inside
   Phase phase() const { return phase_; }
+  // In the shear or after it (strain and shear steps count from its start).
+  bool shearing() const { return phase_ == Phase::Shear || phase_ == Phase::Done; }
   bool done() const { return phase_ == Phase::Done; }
 
   // True right after a step that closes a sampling interval of the shear.

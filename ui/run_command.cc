@@ -193,9 +193,8 @@ void RunCommand::startFrames() {
   const int64_t every =
       std::max<int64_t>(1, std::llround(opt_.framesEvery / (scene.gammaDot() * scene.dt())));
   const Simulation& sim = run_->simulation();
-  const bool shearing = sim.phase() == Phase::Shear || sim.phase() == Phase::Done;
   FrameRecorderOptions o;
-  o.firstIndex = shearing ? sim.state().step / every + 1 : 0;
+  o.firstIndex = sim.shearing() ? sim.state().step / every + 1 : 0;
   // Frames get the cores the engine leaves idle, below the stepping thread's priority, so
   // they slow the run only when they cannot keep up. LP_NUM_THREADS sizes llvmpipe's
   // rasteriser pool (read when the context is made; a user's own setting wins).

@@ -212,9 +212,8 @@ void EngineThread::startNewRun(const Scene& scene, const std::string& folder) {
 }
 
 void EngineThread::progressLocked(const Simulation& sim) {
-  const bool shearing = sim.phase() == Phase::Shear || sim.phase() == Phase::Done;
   status_.phase = sim.phase();
-  status_.step = shearing ? sim.state().step : 0;
+  status_.step = sim.shearing() ? sim.state().step : 0;
   status_.prepSteps = sim.prepSteps();
   status_.strain = sim.strain();
   status_.samples = static_cast<int64_t>(sim.samples().size());

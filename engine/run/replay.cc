@@ -9,19 +9,15 @@ namespace {
 
 using nlohmann::json;
 
-bool shearing(const Simulation& sim) {
-  return sim.phase() == Phase::Shear || sim.phase() == Phase::Done;
-}
-
 // Steps `run` to the point where an edit was made: a preparation step count, or a shear step.
 std::optional<std::string> stepTo(Run& run, bool inShear, int64_t step) {
   const Simulation& sim = run.simulation();
   while (!sim.done()) {
     int64_t left;
     if (inShear)
-      left = shearing(sim) ? step - sim.state().step : int64_t(1) << 40;
+      left = sim.shearing() ? step - sim.state().step : int64_t(1) << 40;
     else
-      left = shearing(sim) ? 0 : step - sim.prepSteps();
+      left = sim.shearing() ? 0 : step - sim.prepSteps();
     if (left <= 0) break;
     const RunEvents e = run.advance(left);
     if (e.failure) return e.failure;

@@ -309,7 +309,7 @@ void Run::checkpoint() {
 RunEvents Run::advance(int64_t maxSteps) {
   RunEvents events;
   for (int64_t k = 0; k < maxSteps && !sim_->done(); ++k) {
-    const bool preparing = sim_->phase() != Phase::Shear && sim_->phase() != Phase::Done;
+    const bool preparing = !sim_->shearing();
     sim_->step();
     if (preparing && sim_->phase() == Phase::Shear) events.shearStarted = true;
     if (auto bad = checkStep(*sim_)) {
@@ -404,8 +404,6 @@ void Run::setParameter(const std::string& field, const json& value, const std::s
                     {"scene_hash", sceneHash(next)}});
 }
 
-bool shearing(const Simulation& sim);
-
 std::vector<Sample> Run::samplesSinceLastEdit() const {
   if (lastEditStrain_ <= 0) return sim_->samples();
   std::vector<Sample> since;
@@ -416,14 +414,14 @@ std::vector<Sample> Run::samplesSinceLastEdit() const {
 
 void Run::skipScheduleDone() {
   nextScheduled_ = 0;
-  if (!shearing(*sim_)) return;
+  if (!sim_->shearing()) return;
   while (nextScheduled_ < schedule_.size() &&
          schedule_[nextScheduled_].strain <= sim_->strain() + 1e-12)
     ++nextScheduled_;
 }
 
 void Run::applyScheduleIfDue() {
-  while (nextScheduled_ < schedule_.size() && shearing(*sim_) &&
+  while (nextScheduled_ < schedule_.size() && sim_->shearing() &&
          sim_->strain() + 1e-12 >= schedule_[nextScheduled_].strain) {
     const ScheduledEdit& e = schedule_[nextScheduled_++];
     setParameter(e.field, e.value, "schedule");
@@ -437,8 +435,8 @@ void Run::setFrames(std::unique_ptr<SnapshotSink> sink, double everyStrain) {
   frames_ = std::move(sink);
   const Scene& s = sim_->scene();
   framesEverySteps_ = std::max<int64_t>(1, std::llround(everyStrain / (s.gammaDot() * s.dt())));
-  const bool shearing = sim_->phase() == Phase::Shear || sim_->phase() == Phase::Done;
-  nextFrameStep_ = shearing ? (sim_->state().step / framesEverySteps_ + 1) * framesEverySteps_ : 0;
+  nextFrameStep_ =
+      sim_->shearing() ? (sim_->state().step / framesEverySteps_ + 1) * framesEverySteps_ : 0;
   frameIfDue();  // a run resumed at the start of shear, or one prepared by a checkpoint
 }
 
@@ -447,14 +445,10 @@ int64_t Run::nextFrameIndex() const {
 }
 
 void Run::frameIfDue() {
-  if (!frames_ || (sim_->phase() != Phase::Shear && sim_->phase() != Phase::Done)) return;
+  if (!frames_ || !sim_->shearing()) return;
   if (sim_->state().step < nextFrameStep_) return;
   frames_->submit(sim_->snapshot());
   nextFrameStep_ += framesEverySteps_;
-}
-
-bool shearing(const Simulation& sim) {
-  return sim.phase() == Phase::Shear || sim.phase() == Phase::Done;
 }
 
 // dump_every: frames of DIR/trajectory.xyz; a resumed run first cuts the file back to the
@@ -467,12 +461,12 @@ void Run::startTrajectory(double dumpEvery, bool resuming) {
   trajectory_.emplace(resuming ? TrajectoryWriter::resume(file, step, trajectoryContacts_)
                                : TrajectoryWriter::create(file, trajectoryContacts_));
   const Scene& s = sim_->scene();
-  trajectorySchedule_.emplace(dumpEvery, s.gammaDot() * s.dt(), step, shearing(*sim_));
+  trajectorySchedule_.emplace(dumpEvery, s.gammaDot() * s.dt(), step, sim_->shearing());
   trajectoryIfDue();
 }
 
 void Run::trajectoryIfDue() {
-  if (!trajectory_ || !trajectorySchedule_->due(sim_->state().step, shearing(*sim_))) return;
+  if (!trajectory_ || !trajectorySchedule_->due(sim_->state().step, sim_->shearing())) return;
   trajectory_->append(*sim_->snapshot());
   trajectorySchedule_->advance();
 }

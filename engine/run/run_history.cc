@@ -15,10 +15,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-bool shearing(const Simulation& sim) {
-  return sim.phase() == Phase::Shear || sim.phase() == Phase::Done;
-}
-
 std::vector<char> savedState(const Simulation& sim) {
   BinaryWriter w;
   sim.save(w);
@@ -50,7 +46,7 @@ void Run::keepRewindPoints(int keep, double everyStrain) {
   keepCount_ = keep;
   keepEveryStrain_ = everyStrain;
   if (static_cast<int>(kept_.size()) > keep) kept_.erase(kept_.begin(), kept_.end() - keep);
-  nextKeepStrain_ = shearing(*sim_) ? sim_->strain() : 0;
+  nextKeepStrain_ = sim_->shearing() ? sim_->strain() : 0;
   keepIfDue();
 }
 
@@ -61,7 +57,7 @@ std::vector<RewindPoint> Run::rewindPoints() const {
 }
 
 void Run::keepIfDue() {
-  if (keepCount_ == 0 || !shearing(*sim_) || sim_->strain() + 1e-12 < nextKeepStrain_) return;
+  if (keepCount_ == 0 || !sim_->shearing() || sim_->strain() + 1e-12 < nextKeepStrain_) return;
   if (!kept_.empty() && kept_.back().point.step == sim_->state().step) {
     nextKeepStrain_ = sim_->strain() + keepEveryStrain_;  // kept already (a branch's start)
     return;
