@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <memory>
 
-#include "engine/simulation.h"
+#include "engine/physics/simulation.h"
 
 namespace shearlab::bench {
 

@@ -4,20 +4,20 @@ add_library(shearlab_engine STATIC
   analysis/rigidity.cc
   analysis/steady_report.cc
   analysis/steady_state.cc
-  boundaries.cc
-  checkpoint.cc
-  contacts.cc
-  guards.cc
-  integrators.cc
-  neighbors.cc
-  observables.cc
-  prepare.cc
-  scene.cc
-  scene_schema.cc
-  simulation.cc
-  snapshot.cc
-  state.cc
-  wall_strips.cc
+  io/checkpoint.cc
+  physics/boundaries.cc
+  physics/contacts.cc
+  physics/integrators.cc
+  physics/neighbors.cc
+  physics/observables.cc
+  physics/prepare.cc
+  physics/simulation.cc
+  physics/state.cc
+  physics/wall_strips.cc
+  run/guards.cc
+  run/snapshot.cc
+  scene/scene.cc
+  scene/scene_schema.cc
 )
 target_include_directories(shearlab_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(shearlab_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "colormaps.h"
-#include "engine/snapshot.h"
+#include "engine/run/snapshot.h"
 #include "fonts.h"
 #include "rgba.h"
 

@@ -16,7 +16,7 @@
 #include <thread>
 #include <vector>
 
-#include "engine/snapshot.h"
+#include "engine/run/snapshot.h"
 #include "image.h"
 
 namespace shearlab {

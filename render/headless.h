@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "engine/snapshot.h"
+#include "engine/run/snapshot.h"
 #include "frame_files.h"
 #include "frame_recorder.h"
 
@@ -38,7 +38,6 @@ std::string frameColorModes();
 // "1024x768" -> 1024, 768. False unless both are integers in [kMinFrameSide, kMaxFrameSide].
 constexpr int kMinFrameSide = 16, kMaxFrameSide = 8192;
 bool parseFrameSize(const std::string& text, int& width, int& height);
-
 
 // One picture of `snap` (its own OSMesa context, made and destroyed here). Throws
 // FramesUnavailable, std::invalid_argument for bad settings, std::runtime_error otherwise.

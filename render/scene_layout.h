@@ -4,7 +4,7 @@
 #pragma once
 #include <cmath>
 
-#include "engine/snapshot.h"
+#include "engine/run/snapshot.h"
 
 namespace shearlab {
 

@@ -12,7 +12,7 @@
 #include <string>
 #include <utility>
 
-#include "engine/guards.h"
+#include "engine/run/guards.h"
 #include "test_support.h"
 
 namespace shearlab::testing {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "engine/io/preset.h"
-#include "engine/simulation.h"
+#include "engine/physics/simulation.h"
 
 namespace shearlab::regression {
 

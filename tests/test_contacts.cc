@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "engine/drag.h"
-#include "engine/rng.h"
+#include "engine/physics/drag.h"
+#include "engine/physics/rng.h"
 #include "test_support.h"
 
 namespace shearlab {

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "cli_support.h"
-#include "engine/prepare.h"
+#include "engine/physics/prepare.h"
 #include "engine/run/estimate.h"
 #include "test_support.h"
 
@@ -28,8 +28,8 @@ TEST(Estimate, StepsTimeAndThreadsFollowTheScene) {
   big.N = 20000;
   EXPECT_DOUBLE_EQ(estimateCost(big, 2e7, 2).particleStepsPerSecond, 1.6 * 2e7);
   // Within 30% of the measured preparation steps (docs/benchmarks.md).
-  for (auto [n, measured] : {std::pair{400, 700}, {1000, 700}, {4000, 1600}, {20000, 1300},
-                             {50000, 1400}}) {
+  for (auto [n, measured] :
+       {std::pair{400, 700}, {1000, 700}, {4000, 1600}, {20000, 1300}, {50000, 1400}}) {
     Scene at = s;
     at.N = n;
     EXPECT_NEAR(double(expectedPreparationSteps(at)), measured, 0.3 * measured) << n;

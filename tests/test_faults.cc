@@ -10,10 +10,10 @@
 #include <cstring>
 
 #include "cli_support.h"
-#include "engine/checkpoint.h"
+#include "engine/io/checkpoint.h"
 #include "engine/io/observable_log.h"
 #include "engine/io/preset.h"
-#include "engine/rng.h"
+#include "engine/physics/rng.h"
 #include "engine/version.h"
 #include "test_support.h"
 

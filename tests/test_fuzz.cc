@@ -12,12 +12,12 @@
 #include <fstream>
 
 #include "cli_support.h"
-#include "engine/checkpoint.h"
-#include "engine/guards.h"
+#include "engine/io/checkpoint.h"
 #include "engine/io/preset.h"
-#include "engine/prepare.h"
-#include "engine/rng.h"
-#include "engine/scene_schema.h"
+#include "engine/physics/prepare.h"
+#include "engine/physics/rng.h"
+#include "engine/run/guards.h"
+#include "engine/scene/scene_schema.h"
 #include "engine/version.h"
 #include "test_support.h"
 

@@ -8,8 +8,8 @@
 #include <limits>
 
 #include "engine/analysis/gap_profiles.h"
-#include "engine/drag.h"
 #include "engine/io/profiles_json.h"
+#include "engine/physics/drag.h"
 #include "test_support.h"
 
 namespace shearlab {

@@ -11,11 +11,11 @@
 #include <limits>
 
 #include "cli_support.h"
-#include "engine/checkpoint.h"
-#include "engine/drag.h"
-#include "engine/guards.h"
+#include "engine/io/checkpoint.h"
 #include "engine/io/observable_log.h"
 #include "engine/io/preset.h"
+#include "engine/physics/drag.h"
+#include "engine/run/guards.h"
 #include "engine/version.h"
 #include "test_support.h"
 

@@ -8,7 +8,7 @@
 #include <map>
 
 #include "engine/io/preset.h"
-#include "engine/prepare.h"
+#include "engine/physics/prepare.h"
 #include "hard_case_support.h"
 
 namespace shearlab {

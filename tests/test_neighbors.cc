@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <set>
 
-#include "engine/neighbors.h"
-#include "engine/rng.h"
+#include "engine/physics/neighbors.h"
+#include "engine/physics/rng.h"
 
 namespace shearlab {
 namespace {

@@ -7,8 +7,8 @@
 #include <sstream>
 
 #include "engine/io/preset.h"
-#include "engine/scene_schema.h"
-#include "engine/simulation.h"
+#include "engine/physics/simulation.h"
+#include "engine/scene/scene_schema.h"
 #include "ui/schema_command.h"
 
 namespace shearlab {

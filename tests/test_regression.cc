@@ -7,7 +7,7 @@
 #include <fstream>
 
 #include "cli_support.h"
-#include "engine/checkpoint.h"
+#include "engine/io/checkpoint.h"
 #include "engine/version.h"
 #include "regression_case.h"
 

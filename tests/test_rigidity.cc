@@ -14,8 +14,8 @@
 
 #include "engine/analysis/rigidity.h"
 #include "engine/io/observable_log.h"
+#include "engine/physics/simulation.h"
 #include "engine/run/run.h"
-#include "engine/simulation.h"
 #include "test_support.h"
 
 namespace shearlab {

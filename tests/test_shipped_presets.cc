@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "engine/guards.h"
 #include "engine/io/preset.h"
-#include "engine/simulation.h"
+#include "engine/physics/simulation.h"
+#include "engine/run/guards.h"
 #include "sanitizer_build.h"
 
 namespace shearlab {

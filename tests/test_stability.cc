@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "engine/integrators.h"
-#include "engine/rng.h"
+#include "engine/physics/integrators.h"
+#include "engine/physics/rng.h"
 #include "test_support.h"
 
 namespace shearlab {

@@ -10,9 +10,9 @@
 #include <sstream>
 #include <string>
 
-#include "engine/guards.h"
-#include "engine/prepare.h"
-#include "engine/simulation.h"
+#include "engine/physics/prepare.h"
+#include "engine/physics/simulation.h"
+#include "engine/run/guards.h"
 #include "sanitizer_build.h"
 
 namespace shearlab {

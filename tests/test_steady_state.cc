@@ -8,7 +8,7 @@
 
 #include "engine/analysis/steady_state.h"
 #include "engine/io/summary.h"
-#include "engine/rng.h"
+#include "engine/physics/rng.h"
 #include "sanitizer_build.h"
 
 namespace shearlab {

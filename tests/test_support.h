@@ -3,11 +3,11 @@
 #include <cmath>
 #include <vector>
 
-#include "engine/contacts.h"
-#include "engine/neighbors.h"
-#include "engine/scene.h"
-#include "engine/simulation.h"
-#include "engine/state.h"
+#include "engine/physics/contacts.h"
+#include "engine/physics/neighbors.h"
+#include "engine/physics/simulation.h"
+#include "engine/physics/state.h"
+#include "engine/scene/scene.h"
 
 namespace shearlab::testing {
 

@@ -6,8 +6,8 @@
 
 #include "cli_args.h"
 #include "engine/io/preset.h"
+#include "engine/physics/simulation.h"
 #include "engine/run/estimate.h"
-#include "engine/simulation.h"
 #include "preset_lookup.h"
 #include "run_command.h"
 

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "engine/simulation.h"
+#include "engine/physics/simulation.h"
 
 namespace shearlab {
 

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "cli_args.h"
-#include "engine/scene_schema.h"
+#include "engine/scene/scene_schema.h"
 #include "run_command.h"
 
 namespace shearlab {

@@ -2,7 +2,7 @@
 // at random positions with area fraction ~0.8 between two wall rows, contacts where disks
 // overlap (about 1.6 per disk), random velocities and spins about the affine flow.
 #pragma once
-#include "engine/snapshot.h"
+#include "engine/run/snapshot.h"
 
 namespace shearlab::bench {
 

@@ -5,7 +5,7 @@
 #include <limits>
 #include <utility>
 
-#include "../drag.h"
+#include "engine/physics/drag.h"
 
 namespace shearlab {
 namespace {

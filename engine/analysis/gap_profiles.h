@@ -6,8 +6,8 @@
 #include <type_traits>
 #include <vector>
 
-#include "../binary_io.h"
-#include "../observables.h"
+#include "engine/io/binary_io.h"
+#include "engine/physics/observables.h"
 
 namespace shearlab {
 

@@ -20,9 +20,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "../neighbors.h"
-#include "../snapshot.h"
-#include "../state.h"
+#include "engine/physics/neighbors.h"
+#include "engine/physics/state.h"
+#include "engine/run/snapshot.h"
 
 namespace shearlab {
 

@@ -25,7 +25,7 @@
 #include <string>
 #include <vector>
 
-#include "../observables.h"
+#include "engine/physics/observables.h"
 
 namespace shearlab {
 

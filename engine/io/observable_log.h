@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "../observables.h"
+#include "engine/physics/observables.h"
 
 namespace shearlab {
 

@@ -6,9 +6,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "../binary_io.h"
-#include "../prepare.h"
-#include "../scene_schema.h"
+#include "engine/io/binary_io.h"
+#include "engine/physics/prepare.h"
+#include "engine/scene/scene_schema.h"
 
 namespace shearlab {
 namespace {
@@ -238,8 +238,7 @@ std::string sceneHash(const Scene& s) {
     if (!f.affectsResults) continue;
     // Fields added after runs were made count only when set: old runs keep their hashes.
     if (f.hashedWhenSet && f.valueText(s) == f.defaultText()) continue;
-    if (f.type == FieldType::Integer || f.type == FieldType::Number ||
-        f.type == FieldType::Boolean)
+    if (f.type == FieldType::Integer || f.type == FieldType::Number || f.type == FieldType::Boolean)
       j[f.name] = f.getNumber(s);
     else
       j[f.name] = f.getText(s);

@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "../scene_schema.h"
+#include "engine/scene/scene_schema.h"
 #include "preset.h"
 
 namespace shearlab {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "../scene.h"
+#include "engine/scene/scene.h"
 
 namespace shearlab {
 

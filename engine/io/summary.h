@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "../analysis/steady_state.h"
-#include "../scene.h"
+#include "engine/scene/scene.h"
 
 namespace shearlab {
 

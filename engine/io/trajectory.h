@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <string>
 
-#include "../snapshot.h"
+#include "engine/run/snapshot.h"
 
 namespace shearlab {
 

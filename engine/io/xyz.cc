@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "../checkpoint.h"
+#include "engine/io/checkpoint.h"
 
 namespace shearlab {
 

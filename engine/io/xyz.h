@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "../snapshot.h"
+#include "engine/run/snapshot.h"
 
 namespace shearlab {
 

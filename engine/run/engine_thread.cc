@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <sstream>
 
-#include "../binary_io.h"
 #include "../io/preset.h"
-#include "../scene_schema.h"
+#include "engine/io/binary_io.h"
+#include "engine/scene/scene_schema.h"
 
 namespace shearlab {
 namespace {

@@ -7,8 +7,8 @@
 
 #include "../io/preset.h"
 #include "../io/schedule.h"
-#include "../prepare.h"
-#include "../simulation.h"
+#include "engine/physics/prepare.h"
+#include "engine/physics/simulation.h"
 
 namespace shearlab {
 namespace {

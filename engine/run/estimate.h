@@ -6,14 +6,14 @@
 #include <cstdint>
 #include <string>
 
-#include "../scene.h"
+#include "engine/scene/scene.h"
 
 namespace shearlab {
 
 struct CostEstimate {
   int64_t prepSteps = 0, shearSteps = 0;  // shear: stage by stage under a schedule
-  double grains = 0;                  // free disks and wall grains
-  double particleStepsPerSecond = 0;  // on `threads` threads
+  double grains = 0;                      // free disks and wall grains
+  double particleStepsPerSecond = 0;      // on `threads` threads
   int threads = 1;
   double wallSeconds = 0;
   double memoryBytes = 0;

@@ -9,14 +9,14 @@
 #include <fstream>
 #include <sstream>
 
-#include "../checkpoint.h"
-#include "../guards.h"
 #include "../io/preset.h"
 #include "../io/profiles_json.h"
 #include "../io/xyz.h"
-#include "../prepare.h"
-#include "../scene_schema.h"
 #include "../version.h"
+#include "engine/io/checkpoint.h"
+#include "engine/physics/prepare.h"
+#include "engine/run/guards.h"
+#include "engine/scene/scene_schema.h"
 
 namespace shearlab {
 namespace {

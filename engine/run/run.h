@@ -17,9 +17,9 @@
 #include "../io/schedule.h"
 #include "../io/summary.h"
 #include "../io/trajectory.h"
-#include "../scene.h"
-#include "../simulation.h"
-#include "../snapshot.h"
+#include "engine/physics/simulation.h"
+#include "engine/run/snapshot.h"
+#include "engine/scene/scene.h"
 
 namespace shearlab {
 

@@ -4,9 +4,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "../binary_io.h"
 #include "../io/preset.h"
-#include "../scene_schema.h"
+#include "engine/io/binary_io.h"
+#include "engine/scene/scene_schema.h"
 #include "run.h"
 
 namespace shearlab {

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/snapshot.h"
+#include "engine/run/snapshot.h"
 #include "render/image.h"
 
 namespace shearlab::testing {

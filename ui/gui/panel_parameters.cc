@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "engine/scene_schema.h"
+#include "engine/scene/scene_schema.h"
 #include "panels.h"
 
 namespace shearlab {

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "rng.h"
-#include "scene.h"
-#include "state.h"
+#include "engine/physics/rng.h"
+#include "engine/physics/state.h"
+#include "engine/scene/scene.h"
 
 namespace shearlab {
 

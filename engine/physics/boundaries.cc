@@ -1,6 +1,6 @@
-#include "boundaries.h"
+#include "engine/physics/boundaries.h"
 
-#include "scene.h"
+#include "engine/scene/scene.h"
 
 namespace shearlab {
 

@@ -3,8 +3,8 @@
 // order of docs/physics.md: the power u . f of the previous step's contact (with the velocities
 // of that step, still stored), xi += u_T dt, then the new overlap, cap and forces.
 #pragma once
-#include "neighbors.h"
-#include "state.h"
+#include "engine/physics/neighbors.h"
+#include "engine/physics/state.h"
 
 namespace shearlab {
 

@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "state.h"
+#include "engine/physics/state.h"
 
 namespace shearlab {
 

@@ -1,4 +1,4 @@
-#include "integrators.h"
+#include "engine/physics/integrators.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,12 +1,12 @@
-#include "prepare.h"
+#include "engine/physics/prepare.h"
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <sstream>
 
-#include "boundaries.h"
-#include "wall_strips.h"
+#include "engine/physics/boundaries.h"
+#include "engine/physics/wall_strips.h"
 
 namespace shearlab {
 namespace {

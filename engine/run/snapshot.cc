@@ -1,6 +1,6 @@
-#include "snapshot.h"
+#include "engine/run/snapshot.h"
 
-#include "binary_io.h"
+#include "engine/io/binary_io.h"
 
 namespace shearlab {
 namespace {

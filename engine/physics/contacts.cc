@@ -1,4 +1,4 @@
-#include "contacts.h"
+#include "engine/physics/contacts.h"
 
 #include <omp.h>
 

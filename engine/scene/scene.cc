@@ -1,4 +1,4 @@
-#include "scene.h"
+#include "engine/scene/scene.h"
 
 #include <algorithm>
 #include <sstream>

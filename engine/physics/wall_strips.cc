@@ -1,13 +1,13 @@
-#include "wall_strips.h"
+#include "engine/physics/wall_strips.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "contacts.h"
-#include "drag.h"
-#include "integrators.h"
-#include "neighbors.h"
-#include "prepare.h"
+#include "engine/physics/contacts.h"
+#include "engine/physics/drag.h"
+#include "engine/physics/integrators.h"
+#include "engine/physics/neighbors.h"
+#include "engine/physics/prepare.h"
 
 namespace shearlab {
 

@@ -1,4 +1,4 @@
-#include "neighbors.h"
+#include "engine/physics/neighbors.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "scene_schema.h"
+#include "engine/scene/scene_schema.h"
 
 #include <algorithm>
 #include <cctype>
@@ -88,10 +88,11 @@ FieldSpec live(FieldSpec f) {
 std::vector<FieldSpec> makeFields() {
   return {
       live(text("description", &Scene::description, "One line saying what the scene shows.")),
-      hashedWhenSet(text("schedule", &Scene::schedule,
-                  "Live edits at set shear strains, as a run in stages: \"STRAIN FIELD=VALUE; "
-                  "...\", e.g. \"6 J=0.01; 12 J=0.003\" (strains increasing, within the run; "
-                  "live fields only). Each is applied, and logged, as the strain passes it.")),
+      hashedWhenSet(
+          text("schedule", &Scene::schedule,
+               "Live edits at set shear strains, as a run in stages: \"STRAIN FIELD=VALUE; "
+               "...\", e.g. \"6 J=0.01; 12 J=0.003\" (strains increasing, within the run; "
+               "live fields only). Each is applied, and logged, as the strain passes it.")),
       number("N", &Scene::N, "disks", "Number of free disks (wall grains are extra).", 2, 5e7),
       number("seed", &Scene::seed, "-", "Random seed for sizes and initial positions.", 0,
              9007199254740992.0),

@@ -8,17 +8,17 @@
 #include <utility>
 #include <vector>
 
-#include "analysis/gap_profiles.h"
-#include "analysis/rigidity.h"
-#include "binary_io.h"
-#include "boundaries.h"
-#include "contacts.h"
-#include "integrators.h"
-#include "neighbors.h"
-#include "observables.h"
-#include "scene.h"
-#include "snapshot.h"
-#include "state.h"
+#include "engine/analysis/gap_profiles.h"
+#include "engine/analysis/rigidity.h"
+#include "engine/io/binary_io.h"
+#include "engine/physics/boundaries.h"
+#include "engine/physics/contacts.h"
+#include "engine/physics/integrators.h"
+#include "engine/physics/neighbors.h"
+#include "engine/physics/observables.h"
+#include "engine/physics/state.h"
+#include "engine/run/snapshot.h"
+#include "engine/scene/scene.h"
 
 namespace shearlab {
 

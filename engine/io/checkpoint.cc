@@ -1,4 +1,4 @@
-#include "checkpoint.h"
+#include "engine/io/checkpoint.h"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -8,7 +8,7 @@
 #include <fstream>
 #include <iterator>
 
-#include "simulation.h"
+#include "engine/physics/simulation.h"
 
 namespace shearlab {
 namespace {

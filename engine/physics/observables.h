@@ -8,10 +8,10 @@
 #include <utility>
 #include <vector>
 
-#include "contacts.h"
-#include "integrators.h"
-#include "neighbors.h"
-#include "state.h"
+#include "engine/physics/contacts.h"
+#include "engine/physics/integrators.h"
+#include "engine/physics/neighbors.h"
+#include "engine/physics/state.h"
 
 namespace shearlab {
 

@@ -1,4 +1,4 @@
-#include "state.h"
+#include "engine/physics/state.h"
 
 #include <algorithm>
 

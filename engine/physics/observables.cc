@@ -1,4 +1,4 @@
-#include "observables.h"
+#include "engine/physics/observables.h"
 
 #include <algorithm>
 #include <cmath>

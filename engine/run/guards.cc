@@ -1,14 +1,14 @@
-#include "guards.h"
+#include "engine/run/guards.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <vector>
 
-#include "drag.h"
-#include "prepare.h"
-#include "rng.h"
-#include "simulation.h"
+#include "engine/physics/drag.h"
+#include "engine/physics/prepare.h"
+#include "engine/physics/rng.h"
+#include "engine/physics/simulation.h"
 
 namespace shearlab {
 namespace {

@@ -6,8 +6,8 @@
 #pragma once
 #include <vector>
 
-#include "rng.h"
-#include "scene.h"
+#include "engine/physics/rng.h"
+#include "engine/scene/scene.h"
 
 namespace shearlab {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "observables.h"
+#include "engine/physics/observables.h"
 
 namespace shearlab {
 

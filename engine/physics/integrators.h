@@ -3,11 +3,11 @@
 // overdamped explicit scheme solves force and torque balance for the velocities directly:
 //   V = V^a + F / (eta0 c_d),  omega = omega^a + tau / ((4/3) eta0 c_d R^2).
 #pragma once
-#include "boundaries.h"
-#include "contacts.h"
-#include "drag.h"
-#include "neighbors.h"
-#include "state.h"
+#include "engine/physics/boundaries.h"
+#include "engine/physics/contacts.h"
+#include "engine/physics/drag.h"
+#include "engine/physics/neighbors.h"
+#include "engine/physics/state.h"
 
 namespace shearlab {
 

@@ -1,7 +1,7 @@
 // Stokes drag about the affine shear flow: V^a(y) = gamma_dot (y - y_b) x, omega^a = -gamma_dot/2.
 //   F^v = -eta0 c_d (V - V^a),  tau^v = -(4/3) eta0 c_d R^2 (omega - omega^a).
 #pragma once
-#include "scene.h"
+#include "engine/scene/scene.h"
 
 namespace shearlab {
 

@@ -1,12 +1,12 @@
-#include "simulation.h"
+#include "engine/physics/simulation.h"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "prepare.h"
-#include "rng.h"
-#include "scene_schema.h"
+#include "engine/physics/prepare.h"
+#include "engine/physics/rng.h"
+#include "engine/scene/scene_schema.h"
 
 namespace shearlab {
 namespace {

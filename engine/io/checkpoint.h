@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "binary_io.h"
+#include "engine/io/binary_io.h"
 
 namespace shearlab {
 
