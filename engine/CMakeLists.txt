@@ -44,6 +44,8 @@ add_library(shearlab_run STATIC
   run/run.cc
   run/replay.cc
   run/run_history.cc
+  run/sweep_plan.cc
+  run/sweep_table.cc
 )
 find_package(Threads REQUIRED)
 target_link_libraries(shearlab_run PUBLIC shearlab_io Threads::Threads)

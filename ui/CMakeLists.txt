@@ -9,7 +9,7 @@ target_include_directories(shearlab_cli_support PUBLIC ${PROJECT_SOURCE_DIR})
 set_source_files_properties(preset_lookup.cc PROPERTIES COMPILE_DEFINITIONS
   "SHEARLAB_INSTALLED_PRESETS=\"${SHEARLAB_PRESETS_FROM_BINDIR}\";SHEARLAB_SOURCE_PRESETS=\"${PROJECT_SOURCE_DIR}/presets\"")
 
-add_library(shearlab_cli STATIC analyse_command.cc estimate_command.cc gui_launcher.cc progress.cc render_command.cc replay_command.cc run_command.cc
+add_library(shearlab_cli STATIC analyse_command.cc estimate_command.cc gui_launcher.cc progress.cc render_command.cc replay_command.cc run_command.cc slurm_script.cc sweep_command.cc sweep_runner.cc
                                 schema_command.cc)
 target_link_libraries(shearlab_cli PUBLIC shearlab_cli_support shearlab_run shearlab_headless)
 # `plot` draws on the CPU with the renderer's PNG writer and font; it needs no GL context, only

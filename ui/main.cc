@@ -14,6 +14,7 @@
 #include "replay_command.h"
 #include "run_command.h"
 #include "schema_command.h"
+#include "sweep_command.h"
 
 namespace {
 const char kHelp[] =
@@ -36,6 +37,8 @@ const char kHelp[] =
     "      what a run will cost before it starts: steps, wall time here, memory\n"
     "  replay RUN_DIR [--out DIR]\n"
     "      the run again headless with its logged edits (window, script); every sample checked\n"
+    "  sweep SWEEP.json [--out DIR] [--jobs N] | --slurm [--submit] | --collect DIR\n"
+    "      many runs of a (mu_p, J) grid, resumable, chained by warm starts: DIR/sweep.csv\n"
     "  plot RUN_DIR [--out FILE.png] [--size WxH]\n"
     "      mu, phi, J, chi, L and the dissipation split against strain, steady window shaded\n"
     "  schema [--markdown]\n"
@@ -78,6 +81,7 @@ int plotUnavailable(const std::vector<std::string>& args) {
 
 Command commandNamed(const std::string& name) {
   if (name == "run") return shearlab::runCommand;
+  if (name == "sweep") return shearlab::sweepCommand;
   if (name == "render") return shearlab::renderCommand;
   if (name == "analyse" || name == "analyze") return shearlab::analyseCommand;
   if (name == "schema") return shearlab::schemaCommand;
