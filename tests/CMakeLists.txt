@@ -25,6 +25,8 @@ add_executable(shearlab_tests
   test_stability.cc
   test_startup.cc
   test_steady_state.cc
+  test_sweep.cc
+  test_sweep_plan.cc
   test_walls.cc
   test_warm_start.cc
 )

@@ -69,9 +69,14 @@ std::string adoptFolder(const SweepPlan& plan, const std::string& dir, bool forc
     if (before != input)
       throw BadSweep("folder " + dir + " holds another sweep (" + file +
                      " differs): choose another --out, or --force to adopt it");
+    return file;
   }
   fs::create_directories(dir);
-  writeFileAtomically(file, input.dump(2) + "\n");
+  // Several processes may adopt one folder at once (Slurm tasks): each renames its own whole
+  // copy into place.
+  const std::string tmp = file + ".tmp." + std::to_string(::getpid());
+  std::ofstream(tmp) << input.dump(2) << "\n";
+  fs::rename(tmp, file);
   return file;
 }
 
@@ -280,8 +285,9 @@ int sweepCommand(const std::vector<std::string>& args) {
   return runParsed(p, args, [&] {
     try {
       return runSweep(std::move(o));
-    } catch (const UsageError&) {
-      throw;
+    } catch (const UsageError& e) {
+      std::fprintf(stderr, "shearlab sweep: %s\n", e.what());
+      return int(kExitBadInput);
     } catch (const BadSweep& e) {
       std::fprintf(stderr, "shearlab sweep: %s\n", e.what());
       return int(kExitBadInput);

@@ -161,12 +161,12 @@ SweepPlan loadSweep(const std::string& file,
   if (rows.empty() || (rows.size() == 1 && rows[0].empty()))
     fail(file, "no points: give 'grid' (e.g. {\"mu_p\": [0, 1], \"J\": [0.1, 0.01]}) or 'points'");
 
-  // The fields that differ between points name the folders and the table's extra columns.
-  std::map<std::string, std::set<std::string>> seen;
+  // The fields the grid and the points set name the folders and the table's extra columns.
+  std::set<std::string> seen;
   for (const Fields& r : rows)
-    for (const auto& [k, v] : r) seen[k].insert(v.dump());
-  for (const auto& [k, values] : seen)
-    if (k != "J" && (values.size() > 1 || rows.size() == 1)) plan.varied.push_back(k);
+    for (const auto& [k, v] : r) seen.insert(k);
+  for (const std::string& k : seen)
+    if (k != "J") plan.varied.push_back(k);
   if (seen.count("J")) plan.varied.push_back("J");
 
   Scene base;

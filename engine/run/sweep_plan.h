@@ -36,7 +36,7 @@ struct SweepPlan {
   std::string presetFile;  // the base preset, resolved (absolute)
   std::string description;
   bool warmStart = true;
-  std::vector<std::string> varied;  // the fields the points differ in (table columns)
+  std::vector<std::string> varied;  // the fields the grid and points set (folder names)
   std::vector<SweepPoint> points;
   std::vector<std::vector<int>> chains;  // point indices, in the order they run
 
