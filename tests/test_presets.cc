@@ -8,6 +8,7 @@
 
 #include "engine/io/preset.h"
 #include "engine/physics/simulation.h"
+#include "engine/run/sweep_plan.h"
 #include "engine/scene/scene_schema.h"
 #include "ui/schema_command.h"
 
@@ -40,7 +41,7 @@ std::string fileError(const std::string& content) {
 TEST(Presets, ShippedPresetsAreValidAndDescribed) {
   size_t count = 0;
   for (const auto& entry : fs::directory_iterator(kSource + "/presets")) {
-    if (entry.path().extension() != ".json") continue;
+    if (entry.path().extension() != ".json" || isSweepFile(entry.path().string())) continue;
     const Scene s = loadPreset(entry.path().string());
     EXPECT_FALSE(s.description.empty()) << entry.path();
     EXPECT_EQ(s.name, entry.path().stem().string());

@@ -13,6 +13,7 @@
 #include "engine/io/preset.h"
 #include "engine/physics/simulation.h"
 #include "engine/run/guards.h"
+#include "engine/run/sweep_plan.h"
 #include "sanitizer_build.h"
 
 namespace shearlab {
@@ -28,7 +29,8 @@ constexpr double kFullRunBudget = 3e8;
 std::vector<std::string> shippedPresets() {
   std::vector<std::string> names;
   for (const auto& e : fs::directory_iterator(kPresets))
-    if (e.path().extension() == ".json") names.push_back(e.path().stem().string());
+    if (e.path().extension() == ".json" && !isSweepFile(e.path().string()))
+      names.push_back(e.path().stem().string());
   std::sort(names.begin(), names.end());
   return names;
 }

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include "cli_support.h"
 #include "engine/run/sweep_plan.h"
@@ -96,6 +97,33 @@ TEST(SweepPlan, PointArgumentsAreAnOrdinaryRun) {
   EXPECT_EQ(pointResumeArguments("/d/p", 0),
             (std::vector<std::string>{"run", "--resume", "/d/p", "--quiet"}));
   EXPECT_EQ(pointRecord(plan, low)["warm_start_from"], "mu_p1_J0.1");
+}
+
+TEST(SweepPlan, ShippedSweepsAreValidAndCoverTheStudy) {
+  const std::string dir = std::string(SHEARLAB_SOURCE_DIR) + "/presets";
+  int found = 0;
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (!isSweepFile(e.path().string())) continue;
+    ++found;
+    const SweepPlan plan = loadSweep(
+        e.path().string(), [&](const std::string& name) { return dir + "/" + name + ".json"; });
+    EXPECT_FALSE(plan.description.empty()) << e.path();
+    EXPECT_GE(plan.points.size(), 4u) << e.path();
+  }
+  EXPECT_GE(found, 2);
+  const SweepPlan paper = loadSweep(dir + "/sweep-paper.json", [&](const std::string& name) {
+    return dir + "/" + name + ".json";
+  });
+  std::set<double> mus, Js;
+  for (const SweepPoint& p : paper.points) {
+    mus.insert(p.scene.mu_p);
+    Js.insert(p.scene.J);
+  }
+  EXPECT_EQ(mus, (std::set<double>{0, 0.01, 0.03, 0.1, 0.3, 0.6, 1, 3, 10}));
+  EXPECT_LE(*Js.begin(), 1e-4);
+  EXPECT_GE(*Js.rbegin(), 1e-1);
+  EXPECT_EQ(paper.chains.size(), mus.size()) << "one warm-start chain per friction coefficient";
+  EXPECT_FALSE(isSweepFile(dir + "/demo.json"));
 }
 
 TEST(SlurmScript, OneArrayTaskPerChainRunningThatChain) {

@@ -23,6 +23,7 @@
 #include "engine/physics/simulation.h"
 #include "engine/run/estimate.h"
 #include "engine/run/run.h"
+#include "engine/run/sweep_plan.h"
 #include "preset_lookup.h"
 #include "progress.h"
 #include "render/headless.h"
@@ -261,6 +262,8 @@ int RunCommand::execute() {
       } catch (const PresetNotFound& e) {
         throw BadInput(e.what());
       }
+      if (isSweepFile(file))
+        throw BadInput(file + " is a sweep (many runs): run it with shearlab sweep " + file);
       Scene scene = loadPreset(file);
       for (const auto& s : opt_.sets) applyOverride(scene, s);
       RunStart start;

@@ -169,6 +169,11 @@ int submitOrWriteSlurm(const SweepPlan& plan, const SweepOptions& o, const std::
 
 int runSweep(SweepOptions o) {
   if (!o.collect.empty()) return collect(fs::absolute(o.collect).lexically_normal().string());
+  try {
+    o.sweepFile = resolvePreset(o.sweepFile);  // a name: presets/NAME.json, or installed
+  } catch (const PresetNotFound& e) {
+    throw BadSweep(e.what());
+  }
   const SweepPlan plan = loadPlan(o.sweepFile);
   if (o.out.empty()) o.out = "runs/" + fs::path(o.sweepFile).stem().string();
   const std::string dir = fs::absolute(o.out).lexically_normal().string();

@@ -113,6 +113,11 @@ std::string chainKey(const Fields& f) {
 
 }  // namespace
 
+bool isSweepFile(const std::string& path) {
+  const fs::path p(path);
+  return p.extension() == ".json" && p.stem().string().rfind("sweep-", 0) == 0;
+}
+
 const SweepPoint* SweepPlan::point(const std::string& name) const {
   for (const SweepPoint& p : points)
     if (p.name == name) return &p;

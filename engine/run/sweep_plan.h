@@ -50,6 +50,10 @@ struct SweepPlan {
 //   { "description": "...", "preset": "demo", "set": {"N": 400, "strain": 12},
 //     "grid": {"mu_p": [0, 0.1, 1], "J": [0.1, 0.01]}, "points": [{"mu_p": 10, "J": 0.1}],
 //     "warm_start": true }
+// Sweep files are named sweep-*.json, so that they can sit among the presets (presets/
+// sweep-quick.json) and every lister of presets tells the two apart without parsing.
+bool isSweepFile(const std::string& path);
+
 SweepPlan loadSweep(const std::string& file,
                     const std::function<std::string(const std::string&)>& resolvePreset);
 

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "engine/io/preset.h"
+#include "engine/run/sweep_plan.h"
 #include "panels.h"
 
 namespace shearlab {
@@ -18,7 +19,7 @@ std::vector<PresetEntry> findPresets(const std::string& dir) {
   std::vector<PresetEntry> found;
   std::error_code ec;
   for (const auto& e : fs::directory_iterator(dir, ec)) {
-    if (e.path().extension() != ".json") continue;
+    if (e.path().extension() != ".json" || isSweepFile(e.path().string())) continue;
     PresetEntry p;
     p.path = e.path().string();
     p.name = e.path().stem().string();
