@@ -74,6 +74,8 @@ class SweepRunner {
 
  private:
   bool startNextPoint(ChainCursor& c);  // false: the chain has nothing left to run
+  bool hasNextPoint(ChainCursor& c);    // skips finished points; false at the chain's end
+  ChainCursor* shallowestIdleChain(std::vector<ChainCursor>& chains);
   void pointEnded(ChainCursor& c, int code);
   void report(const std::string& what);
   double seconds(int point) const {
@@ -86,6 +88,24 @@ class SweepRunner {
   int running_ = 0, total_ = 0;
   double predictedLeft_ = 0, predictedDone_ = 0, measuredDone_ = 0;
 };
+
+bool SweepRunner::hasNextPoint(ChainCursor& c) {
+  const std::vector<int>& chain = plan_.chains[c.chain];
+  for (; c.next < chain.size(); ++c.next) {
+    const PointState s = pointStatus(o_.dir, plan_.points[chain[c.next]]).state;
+    if (s != PointState::Done && !(s == PointState::Failed && !o_.retryFailed)) return true;
+  }
+  return false;
+}
+
+// Breadth first: the idle chain whose next point is highest in J among the chains' next
+// points, so a sweep stopped at any time holds the whole plane down to some J.
+ChainCursor* SweepRunner::shallowestIdleChain(std::vector<ChainCursor>& chains) {
+  ChainCursor* best = nullptr;
+  for (ChainCursor& c : chains)
+    if (c.pid < 0 && hasNextPoint(c) && (!best || c.next < best->next)) best = &c;
+  return best;
+}
 
 bool SweepRunner::startNextPoint(ChainCursor& c) {
   const std::vector<int>& chain = plan_.chains[c.chain];
@@ -154,13 +174,16 @@ void SweepRunner::report(const std::string& what) {
 }
 
 SweepOutcome SweepRunner::run() {
-  std::deque<int> waiting;
+  std::vector<ChainCursor> chains;
   for (size_t k = 0; k < plan_.chains.size(); ++k)
     if (o_.chains.empty() ||
-        std::find(o_.chains.begin(), o_.chains.end(), int(k)) != o_.chains.end())
-      waiting.push_back(static_cast<int>(k));
-  for (int k : waiting)
-    for (int i : plan_.chains[k]) {
+        std::find(o_.chains.begin(), o_.chains.end(), int(k)) != o_.chains.end()) {
+      ChainCursor c;
+      c.chain = static_cast<int>(k);
+      chains.push_back(c);
+    }
+  for (const ChainCursor& c : chains)
+    for (int i : plan_.chains[c.chain]) {
       ++total_;
       const PointState s = pointStatus(o_.dir, plan_.points[i]).state;
       if (s == PointState::Done) ++out_.done;
@@ -170,20 +193,18 @@ SweepOutcome SweepRunner::run() {
     }
   if (!o_.quiet)
     std::fprintf(stderr, "shearlab sweep: %d points in %zu chains, %d done, %d failed before\n",
-                 total_, waiting.size(), out_.done, out_.failed);
+                 total_, chains.size(), out_.done, out_.failed);
   installStopHandlers();
-  std::vector<ChainCursor> active;
   for (;;) {
-    while (!stopSignal() && int(active.size()) < std::max(1, o_.jobs) && !waiting.empty()) {
-      ChainCursor c;
-      c.chain = waiting.front();
-      waiting.pop_front();
-      if (startNextPoint(c)) active.push_back(c);
+    while (!stopSignal() && running_ < std::max(1, o_.jobs)) {
+      ChainCursor* c = shallowestIdleChain(chains);
+      if (!c || !startNextPoint(*c)) break;
     }
-    if (active.empty()) break;
+    if (running_ == 0) break;
     if (const int sig = stopSignal(); sig && !out_.stopSignal) {
       out_.stopSignal = sig;
-      for (const ChainCursor& c : active) kill(c.pid, sig);  // each run checkpoints and exits
+      for (const ChainCursor& c : chains)
+        if (c.pid > 0) kill(c.pid, sig);  // each run checkpoints and exits
     }
     int status = 0;
     const pid_t pid = waitpid(-1, &status, WNOHANG);
@@ -191,13 +212,11 @@ SweepOutcome SweepRunner::run() {
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
       continue;
     }
-    for (size_t i = 0; i < active.size(); ++i) {
-      if (active[i].pid != pid) continue;
-      const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-      pointEnded(active[i], code);
-      if (stopSignal() || !startNextPoint(active[i])) active.erase(active.begin() + long(i));
-      break;
-    }
+    for (ChainCursor& c : chains)
+      if (c.pid == pid) {
+        pointEnded(c, WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status));
+        break;
+      }
   }
   out_.pending = total_ - out_.done - out_.failed;
   return out_;
