@@ -41,6 +41,12 @@ def main(argv=None):
     ap.add_argument("dir", metavar="DIR", help="a folder written by shearlab sweep")
     ap.add_argument("--out", "-o", metavar="OUTDIR", help="where to write (default DIR/figures)")
     a = ap.parse_args(argv)
+    # Input first (stdlib only): a wrong folder is answered before the slow imports.
+    if not os.path.isdir(a.dir):
+        fail(f"'{a.dir}' is not a folder (expected a sweep's output folder holding sweep.csv, "
+             "written by `shearlab sweep SWEEP.json --out DIR`)")
+    if not os.path.isfile(os.path.join(a.dir, "sweep.csv")):
+        fail(f"'{a.dir}' holds no sweep.csv (written by `shearlab sweep SWEEP.json --out DIR`)")
     modules()
     import sweep_figures as sf
     from sweep_fits import sweep_fits
