@@ -29,12 +29,16 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(nlohmann_json 3 REQUIRED)
 
 # Install layout (cmake --install BUILD --prefix P): P/bin/shearlab and shearlab-gui,
-# P/share/shearlab/presets, P/share/man/man1/shearlab.1. The executables find the presets
+# P/share/shearlab/presets, P/share/shearlab/figures (the Python of `shearlab figures`),
+# P/share/man/man1/shearlab.1. The executables find the presets and the figures script
 # relative to their own folder, so the tree can be installed under any prefix.
 include(GNUInstallDirs)
 set(SHEARLAB_PRESETS_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/shearlab/presets)
 file(RELATIVE_PATH SHEARLAB_PRESETS_FROM_BINDIR /prefix/${CMAKE_INSTALL_BINDIR}
      /prefix/${SHEARLAB_PRESETS_INSTALL_DIR})
+set(SHEARLAB_FIGURES_INSTALL_DIR ${CMAKE_INSTALL_DATADIR}/shearlab/figures)
+file(RELATIVE_PATH SHEARLAB_FIGURES_FROM_BINDIR /prefix/${CMAKE_INSTALL_BINDIR}
+     /prefix/${SHEARLAB_FIGURES_INSTALL_DIR})
 
 add_subdirectory(engine)
 add_subdirectory(render)
@@ -45,6 +49,8 @@ if(TARGET shearlab-gui)  # only where GLFW was found; OPTIONAL: when it was buil
   install(TARGETS shearlab-gui RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} OPTIONAL)
 endif()
 install(DIRECTORY presets/ DESTINATION ${SHEARLAB_PRESETS_INSTALL_DIR} FILES_MATCHING PATTERN "*.json")
+install(DIRECTORY tools/figures/ DESTINATION ${SHEARLAB_FIGURES_INSTALL_DIR}
+        FILES_MATCHING PATTERN "*.py" PATTERN "__pycache__" EXCLUDE)
 
 # The man page, generated from the help at build time: help2man on `shearlab --help` and
 # `--version`, with every subcommand's own --help as the COMMANDS section (ui/man/).

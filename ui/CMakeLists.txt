@@ -1,4 +1,4 @@
-# The command line: `shearlab run | analyse | render | plot | schema | version`.
+# The command line: `shearlab run | analyse | render | plot | figures | schema | version`.
 # Argument parsing, stop signals and finding presets by name: shared with the window, which
 # must not link the rest.
 add_library(shearlab_cli_support STATIC cli_args.cc preset_lookup.cc signals.cc)
@@ -9,8 +9,12 @@ target_include_directories(shearlab_cli_support PUBLIC ${PROJECT_SOURCE_DIR})
 set_source_files_properties(preset_lookup.cc PROPERTIES COMPILE_DEFINITIONS
   "SHEARLAB_INSTALLED_PRESETS=\"${SHEARLAB_PRESETS_FROM_BINDIR}\";SHEARLAB_SOURCE_PRESETS=\"${PROJECT_SOURCE_DIR}/presets\"")
 
-add_library(shearlab_cli STATIC analyse_command.cc estimate_command.cc gui_launcher.cc progress.cc render_command.cc replay_command.cc run_command.cc
+add_library(shearlab_cli STATIC analyse_command.cc estimate_command.cc figures_command.cc gui_launcher.cc progress.cc render_command.cc replay_command.cc run_command.cc
                                 schema_command.cc)
+# Where `shearlab figures` finds its Python script (ui/figures_command.h): installed relative to
+# the executable, then the source tree's tools/figures.
+set_source_files_properties(figures_command.cc PROPERTIES COMPILE_DEFINITIONS
+  "SHEARLAB_INSTALLED_FIGURES=\"${SHEARLAB_FIGURES_FROM_BINDIR}\";SHEARLAB_SOURCE_FIGURES=\"${PROJECT_SOURCE_DIR}/tools/figures\"")
 target_link_libraries(shearlab_cli PUBLIC shearlab_cli_support shearlab_run shearlab_headless)
 # `plot` draws on the CPU with the renderer's PNG writer and font; it needs no GL context, only
 # the renderer's library (absent when GL or ImGui are missing).

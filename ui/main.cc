@@ -1,5 +1,5 @@
-// shearlab command line: run | analyse | render | plot | schema | version. Every subcommand parses
-// its arguments with ArgParser (ui/cli_args.h) and answers --help.
+// shearlab command line: run | analyse | render | plot | figures | schema | version. Every
+// subcommand parses its arguments with ArgParser (ui/cli_args.h) and answers --help.
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -8,6 +8,7 @@
 #include "cli_args.h"
 #include "engine/version.h"
 #include "estimate_command.h"
+#include "figures_command.h"
 #include "gui_launcher.h"
 #include "plot_command.h"
 #include "render_command.h"
@@ -38,6 +39,8 @@ const char kHelp[] =
     "      the run again headless with its logged edits (window, script); every sample checked\n"
     "  plot RUN_DIR [--out FILE.png] [--size WxH]\n"
     "      mu, phi, J, chi, L and the dissipation split against strain, steady window shaded\n"
+    "  figures DIR [--out OUTDIR]\n"
+    "      a sweep's figures (phase diagram, flow curves, scalings) and fits.json (python3)\n"
     "  schema [--markdown]\n"
     "      every preset field with unit, default and allowed range\n"
     "  version, --version\n"
@@ -84,6 +87,7 @@ Command commandNamed(const std::string& name) {
   if (name == "gui") return shearlab::guiCommand;
   if (name == "replay") return shearlab::replayCommand;
   if (name == "estimate") return shearlab::estimateCommand;
+  if (name == "figures") return shearlab::figuresCommand;
   if (name == "version") return versionCommand;
 #ifdef SHEARLAB_HAVE_PLOT
   if (name == "plot") return shearlab::plotCommand;
