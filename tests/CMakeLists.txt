@@ -8,6 +8,8 @@ add_executable(shearlab_tests
   test_energy.cc
   test_engine_thread.cc
   test_faults.cc
+  test_figures_command.cc
+  test_figures_fitting.cc
   test_fuzz.cc
   test_gap_profiles.cc
   test_guards.cc

@@ -263,7 +263,7 @@ TEST(Cli, EverySubcommandAnswersHelpOnStdoutWithExitZero) {
   // Every one, also where a part is not built (plot without the renderer, gui without GLFW),
   // and gui without a display: the man page is made from these.
   const std::vector<std::string> commands = {"run", "estimate", "analyse", "replay", "render",
-                                             "gui", "plot",    "schema", "version"};
+                                             "gui", "plot",     "figures", "schema", "version"};
   std::string display;
   if (const char* d = std::getenv("DISPLAY")) display = d;
   unsetenv("DISPLAY");

@@ -1,5 +1,6 @@
 // `cmake --install BUILD --prefix P`: the executables in P/bin, the presets in
-// P/share/shearlab/presets, the man page in P/share/man/man1; the installed shearlab finds
+// P/share/shearlab/presets, the figures script in P/share/shearlab/figures, the man page in
+// P/share/man/man1; the installed shearlab finds
 // presets by name from any folder (./presets first, then the installed ones).
 #include <gtest/gtest.h>
 
@@ -10,6 +11,7 @@
 
 #include "cli_support.h"
 #include "engine/io/observable_log.h"
+#include "python_support.h"
 
 namespace shearlab {
 namespace {
@@ -56,6 +58,9 @@ TEST_F(Install, PutsTheExecutablesPresetsAndManPageInTheUsualPlaces) {
   for (const char* preset : {"demo", "sliding", "rolling", "frictionless"})
     EXPECT_TRUE(fs::is_regular_file(prefix_ + "/share/shearlab/presets/" + preset + ".json"))
         << preset;
+  for (const char* script : {"shearlab_figures.py", "fitting.py", "sweep_figures.py"})
+    EXPECT_TRUE(fs::is_regular_file(prefix_ + "/share/shearlab/figures/" + script)) << script;
+  EXPECT_FALSE(fs::exists(prefix_ + "/share/shearlab/figures/__pycache__"));
 #ifdef SHEARLAB_HAVE_MAN
   const std::string man = prefix_ + "/share/man/man1/shearlab.1";
   ASSERT_TRUE(fs::is_regular_file(man)) << installOutput_;
@@ -67,8 +72,8 @@ TEST_F(Install, PutsTheExecutablesPresetsAndManPageInTheUsualPlaces) {
     EXPECT_EQ(shown.code, 0) << shown.out;
     for (const char* part :
          {"shearlab run", "shearlab analyse", "shearlab replay", "shearlab render", "shearlab gui",
-          "shearlab plot", "shearlab schema", "shearlab version", "--dump-every", "--dump-contacts",
-          "SHEARLAB_FONT", "COMMANDS"})
+          "shearlab plot", "shearlab figures", "shearlab schema", "shearlab version",
+          "--dump-every", "--dump-contacts", "SHEARLAB_FONT", "COMMANDS"})
       EXPECT_NE(shown.out.find(part), std::string::npos) << part << "\n" << shown.out;
   }
 #else
@@ -118,6 +123,23 @@ TEST_F(Install, TheInstalledShearlabRunsAPresetByNameFromAnyFolder) {
         std::string("sliding"), std::string("only-installed")})
     EXPECT_NE(unknown.out.find(part), std::string::npos) << part << "\n" << unknown.out;
   EXPECT_FALSE(fs::exists(elsewhere + "/x")) << "nothing is written for an unknown preset";
+}
+
+TEST_F(Install, TheInstalledShearlabRunsTheInstalledFiguresScript) {
+  // The installed copy comes first in the search path (ui/figures_command.h): marked here, it is
+  // the one that answers. A folder without sweep.csv is the script's own error (exit 2), given
+  // before it imports matplotlib.
+  const std::string script = prefix_ + "/share/shearlab/figures/shearlab_figures.py";
+  ASSERT_TRUE(fs::is_regular_file(script));
+  cli::writeFile(script, "print('the installed copy')\n" + cli::slurp(script));
+  const std::string empty = root_ + "/not_a_sweep";
+  fs::create_directories(empty);
+  const Shell run = shell("cd / && '" + prefix_ + "/bin/shearlab' figures '" + empty + "'", root_);
+  EXPECT_EQ(run.code, 2) << run.out;
+  EXPECT_NE(run.out.find("the installed copy"), std::string::npos) << run.out;
+  EXPECT_NE(run.out.find("holds no sweep.csv"), std::string::npos) << run.out;
+  EXPECT_FALSE(fs::exists(prefix_ + "/share/shearlab/figures/__pycache__"))
+      << "the script writes no bytecode into the prefix";
 }
 
 }  // namespace
