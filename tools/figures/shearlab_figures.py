@@ -6,12 +6,24 @@ Exit codes: 0 every figure drawn or skipped with a note; 1 a figure failed (the 
 still drawn); 2 bad input (no DIR, no sweep.csv, a missing Python module)."""
 import argparse
 import json
+import math
 import os
 import sys
 import traceback
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # the sibling modules
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree or an installed prefix
+
+
+def finite_or_null(value):
+    """fits.json is strict JSON: a NaN or infinity a fit may leave becomes null."""
+    if isinstance(value, dict):
+        return {k: finite_or_null(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [finite_or_null(v) for v in value]
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    return value
 
 
 def fail(message, code=2):
@@ -71,8 +83,8 @@ def main(argv=None):
                                                       "J_c_scaling": None}
     for m, j in fits["J_c"].items():
         if j is None and float(m) > 0:
-            notes.append(f"mu_p = {m}: D_cont / D_visc does not cross 1 between its steady "
-                         "points: no J_c")
+            notes.append(f"mu_p = {m}: no J_c (D_cont / D_visc does not cross 1 between its "
+                         "steady points, or is missing)")
     failed = 0
     if len(points) == 0:
         notes.append("no finished point: no figure")
@@ -106,7 +118,7 @@ def main(argv=None):
         "notes": notes,
     }
     with open(os.path.join(out, "fits.json"), "w") as f:
-        json.dump(record, f, indent=1, allow_nan=False, default=float)
+        json.dump(finite_or_null(record), f, indent=1, allow_nan=False, default=float)
     print(f"shearlab figures: wrote {os.path.join(out, 'fits.json')}")
     return 1 if failed else 0
 

@@ -46,7 +46,7 @@ def _need_two_mu_p(sweep, positive=True):
     mus = [m for m in sweep.mu_ps if m > 0 or not positive]
     if len(mus) < 2:
         raise Skip(f"needs at least two mu_p{' > 0' if positive else ''} "
-                   f"(this sweep has {', '.join(f'{m:g}' for m in sweep.mu_ps)})")
+                   f"(this sweep's mu_p: {', '.join(f'{m:g}' for m in sweep.mu_ps)})")
 
 
 def _median_point(x, y):

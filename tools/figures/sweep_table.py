@@ -29,8 +29,9 @@ def read_sweep(directory):
     """All rows of DIR/sweep.csv with numbers as floats and `steady` as a bool."""
     path = os.path.join(directory, "sweep.csv")
     if not os.path.isdir(directory):
-        raise SweepTableError(f"'{directory}' is not a folder (expected a sweep's output folder "
-                              "holding sweep.csv, written by `shearlab sweep SWEEP.json --out DIR`)")
+        raise SweepTableError(f"'{directory}' is not a folder (expected a sweep's output "
+                              "folder holding sweep.csv, written by `shearlab sweep SWEEP.json "
+                              "--out DIR`)")
     if not os.path.isfile(path):
         raise SweepTableError(f"'{directory}' holds no sweep.csv (written by `shearlab sweep "
                               "SWEEP.json --out DIR`)")
