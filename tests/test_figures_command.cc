@@ -6,6 +6,8 @@
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "cli_support.h"
 #include "figures_support.h"
@@ -48,25 +50,18 @@ struct Drawn {
   std::string dir, out, err;  // the sweep, its figures, the command's stderr
 };
 
-// The two synthetic sweeps of the tests below, drawn at once on first use (two processes: the
-// drawing is what costs, and the machine has two cores).
-const std::pair<Drawn, Drawn>& drawnSweeps() {
-  static const std::pair<Drawn, Drawn> both = [] {
-    Drawn full{-1, cli::scratchDir("figures_full"), "", ""};
-    Drawn one{-1, cli::scratchDir("figures_one_mu"), "", ""};
-    full.out = full.dir + "/figs";   // --out
-    one.out = one.dir + "/figures";  // the default
-    synthesise(full.dir, "--mu-p 0,0.01,0.1,0.3,1,10 --noise 0.01");
-    synthesise(one.dir, "--mu-p 0.3 --j 1e-2,1e-3,1e-4 --no-extras");
-    const pid_t a = cli::start({"figures", full.dir, "--out", full.out}, full.dir + "/figures.err");
-    const pid_t b = cli::start({"figures", one.dir}, one.dir + "/figures.err");
-    full.code = cli::wait(a);
-    one.code = cli::wait(b);
-    full.err = cli::slurp(full.dir + "/figures.err");
-    one.err = cli::slurp(one.dir + "/figures.err");
-    return std::make_pair(full, one);
-  }();
-  return both;
+// A synthetic sweep (`options` for synthetic_sweep.py) in a fresh folder, drawn by `shearlab
+// figures` into `out` (empty: the default DIR/figures). Each test draws its own: ctest runs
+// every test in a process of its own, so a shared drawing would be paid twice.
+Drawn drawn(const std::string& name, const std::string& options, const std::string& out) {
+  Drawn d{-1, cli::scratchDir(name), "", ""};
+  synthesise(d.dir, options);
+  std::vector<std::string> args = {"figures", d.dir};
+  if (!out.empty()) args.insert(args.end(), {"--out", d.dir + "/" + out});
+  d.out = d.dir + "/" + (out.empty() ? "figures" : out);
+  d.code = cli::run(args, d.dir + "/figures.err").code;
+  d.err = cli::slurp(d.dir + "/figures.err");
+  return d;
 }
 
 // Width and height from the IHDR chunk; {0, 0} unless the file starts with the PNG signature.
@@ -90,7 +85,7 @@ bool noted(const json& fits, const std::string& text) {
 
 TEST(FiguresCommand, DrawsEveryFigureAndFitsTheKnownBoundaryOfASyntheticSweep) {
   SHEARLAB_REQUIRE_FIGURES_PYTHON();
-  const Drawn& run = drawnSweeps().first;
+  const Drawn run = drawn("figures_full", "--mu-p 0,0.01,0.1,0.3,1,10 --noise 0.01", "figs");
   ASSERT_EQ(run.code, 0) << run.err;
   for (const char* name : kFigures) {
     const std::string png = run.out + "/" + name;
@@ -129,7 +124,7 @@ TEST(FiguresCommand, DrawsEveryFigureAndFitsTheKnownBoundaryOfASyntheticSweep) {
 
 TEST(FiguresCommand, ASweepOfOneMuPGivesNotesForTheFiguresItCannotSupportAndNoCrash) {
   SHEARLAB_REQUIRE_FIGURES_PYTHON();
-  const Drawn& run = drawnSweeps().second;
+  const Drawn run = drawn("figures_one_mu", "--mu-p 0.3 --j 1e-2,1e-3,1e-4 --no-extras", "");
   ASSERT_EQ(run.code, 0) << run.err;
   const json fits = json::parse(cli::slurp(run.out + "/fits.json"));
   for (const char* skipped : {"phase_diagram.png skipped", "dissipation_ratio.png skipped",
