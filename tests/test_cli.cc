@@ -262,8 +262,9 @@ Output runCapturing(const std::vector<std::string>& args) {
 TEST(Cli, EverySubcommandAnswersHelpOnStdoutWithExitZero) {
   // Every one, also where a part is not built (plot without the renderer, gui without GLFW),
   // and gui without a display: the man page is made from these.
-  const std::vector<std::string> commands = {"run", "estimate", "analyse", "replay", "render",
-                                             "gui", "plot",     "figures", "schema", "version"};
+  const std::vector<std::string> commands = {"run",    "estimate", "analyse", "replay",
+                                             "render", "gui",      "plot",    "figures",
+                                             "sweep",  "schema",   "version"};
   std::string display;
   if (const char* d = std::getenv("DISPLAY")) display = d;
   unsetenv("DISPLAY");

@@ -72,8 +72,8 @@ TEST_F(Install, PutsTheExecutablesPresetsAndManPageInTheUsualPlaces) {
     EXPECT_EQ(shown.code, 0) << shown.out;
     for (const char* part :
          {"shearlab run", "shearlab analyse", "shearlab replay", "shearlab render", "shearlab gui",
-          "shearlab plot", "shearlab figures", "shearlab schema", "shearlab version",
-          "--dump-every", "--dump-contacts", "SHEARLAB_FONT", "COMMANDS"})
+          "shearlab plot", "shearlab figures", "shearlab sweep", "shearlab schema",
+          "shearlab version", "--dump-every", "--dump-contacts", "SHEARLAB_FONT", "COMMANDS"})
       EXPECT_NE(shown.out.find(part), std::string::npos) << part << "\n" << shown.out;
   }
 #else

@@ -11,7 +11,7 @@ unset(ENV{DISPLAY})  # `shearlab gui --help` needs no display
 unset(ENV{WAYLAND_DISPLAY})
 
 set(text "[COMMANDS]\nEvery command answers \\fB\\-\\-help\\fR (or \\fBshearlab help COMMAND\\fR) with the text below.\n")
-foreach(command run estimate analyse replay render gui plot figures schema version)
+foreach(command run estimate analyse replay render gui sweep plot figures schema version)
   execute_process(COMMAND ${SHEARLAB} ${command} --help
                   OUTPUT_VARIABLE help ERROR_VARIABLE err RESULT_VARIABLE rc)
   if(NOT rc EQUAL 0)
