@@ -55,6 +55,11 @@ std::vector<std::string> checkSceneConsistency(const Scene& s) {
         "field 'Lx' must be at least 6 D (or 0 for automatic): periodic images must not "
         "interact twice");
   }
+  if (s.boundary == BoundaryKind::LeesEdwards && s.preparation != Preparation::Direct) {
+    fail(
+        "fields 'boundary' (\"lees_edwards\") and 'preparation' are inconsistent: a "
+        "Lees-Edwards box has no floor to sediment onto; use preparation \"direct\"");
+  }
   return errors;
 }
 

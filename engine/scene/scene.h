@@ -13,7 +13,7 @@ enum class SizeDistribution { Uniform, Bidisperse };
 enum class Preparation { Sediment, Direct };
 enum class InitialLayout { Lattice, Random };
 enum class IntegratorKind { OverdampedExplicit };
-enum class BoundaryKind { Walls };
+enum class BoundaryKind { Walls, LeesEdwards };
 
 // Drag coefficient of the study: c_d = 3 pi / (1 - phi0), phi0 = 0.76.
 inline constexpr double kPhi0 = 0.76;
@@ -55,6 +55,8 @@ struct Scene {
   double preshear_strain = 2.0;
   // Barostat response then: d ln H / d strain = preshear_rate (p_top - p) / p.
   double preshear_rate = 0.25;
+  // Lees-Edwards box barostat: d ln H / d strain = barostat_rate (p_measured - p) / p.
+  double barostat_rate = 0.25;
   bool until_steady = false;  // stop as soon as the steady-state criterion is met
   // Live edits at set strains, "STRAIN FIELD=VALUE; ..." (io/schedule.h): a run in stages.
   std::string schedule;

@@ -154,8 +154,13 @@ std::vector<FieldSpec> makeFields() {
                   "Barostat of the pre-shear: d ln H / d strain = preshear_rate (p_top - p) / p.",
                   1e-3, 10, true)),
       choice("integrator", &Scene::integrator, {"overdamped_explicit"}, "Time integration scheme."),
-      choice("boundary", &Scene::boundary, {"walls"},
-             "Boundary conditions: rough walls at imposed shear rate and pressure."),
+      choice("boundary", &Scene::boundary, {"walls", "lees_edwards"},
+             "Boundary conditions: rough walls at imposed shear rate and pressure, or a fully "
+             "periodic Lees-Edwards box (bulk shear) whose height follows the pressure."),
+      hashedWhenSet(live(number(
+          "barostat_rate", &Scene::barostat_rate, "-",
+          "Lees-Edwards box barostat: d ln H / d strain = barostat_rate (p_measured - p) / p.",
+          1e-3, 10, true))),
       live(number("skin", &Scene::skin, "D",
                   "Verlet skin of the neighbour list (speed only; results do not depend on it).",
                   0.01, 2, false)),
