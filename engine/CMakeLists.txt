@@ -8,6 +8,8 @@ add_library(shearlab_engine STATIC
   physics/boundaries.cc
   physics/contacts.cc
   physics/integrators.cc
+  physics/lees_edwards.cc
+  physics/lees_edwards_images.cc
   physics/neighbors.cc
   physics/observables.cc
   physics/prepare.cc

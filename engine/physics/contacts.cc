@@ -17,6 +17,8 @@ struct Kernel {
   PairState* pairs;
   double* xi;
   double Lx, kn, kt, mu, dt;
+  // Lees-Edwards image one box up: x shift, height, velocity (all 0 with walls).
+  double shift, H, imageVx, imageVy;
 };
 
 // A cell row's pairs write the row's own forces (fx) and, for partners in the row above, that
@@ -44,6 +46,7 @@ void contactRow(const Kernel& K, int32_t begin, int32_t end, ContactPower& rowPo
   PairState* __restrict pairs = K.pairs;
   double* __restrict xis = K.xi;
   const double Lx = K.Lx, kn = K.kn, kt = K.kt, mu = K.mu, dt = K.dt;
+  const double shift = K.shift, H = K.H, imageVx = K.imageVx, imageVy = K.imageVy;
   double pNormal = 0, pSliding = 0, pRolling = 0;  // local: neighbouring rows' sums share lines
 
   for (int32_t i = begin; i < end; ++i) {
@@ -63,8 +66,9 @@ void contactRow(const Kernel& K, int32_t begin, int32_t end, ContactPower& rowPo
       const double fnOld = pk.fn;
       double xik = Friction && fnOld > 0 ? xis[k] : 0.0;  // new contacts start from zero
       if (Lagged && fnOld > 0) {
-        const auto u = relativeVelocity(vx[j] - vxi, vy[j] - vyi, pk.nx, pk.ny,
-                                        Friction ? Rj * w[j] + spinI : 0.0);
+        double dvx = vx[j] - vxi, dvy = vy[j] - vyi;
+        if (pk.imageY) dvx += pk.imageY * imageVx, dvy += pk.imageY * imageVy;
+        const auto u = relativeVelocity(dvx, dvy, pk.nx, pk.ny, Friction ? Rj * w[j] + spinI : 0.0);
         pNormal -= u.normal * fnOld;
         if (Friction) {
           const double p = kt * xik * u.tangential;  // -u_T f_T with f_T = -k_t xi
@@ -76,8 +80,9 @@ void contactRow(const Kernel& K, int32_t begin, int32_t end, ContactPower& rowPo
         }
       }
       double dx = x[j] - xi0;
+      double dy = y[j] - yi0;
       if (pk.image) dx += pk.image * Lx;  // rare: only pairs across the periodic seam
-      const double dy = y[j] - yi0;
+      if (pk.imageY) dx += pk.imageY * shift, dy += pk.imageY * H;  // Lees-Edwards seam
       const double rc = Ri + Rj;
       const double r2 = dx * dx + dy * dy;
       if (r2 >= rc * rc) {
@@ -168,7 +173,11 @@ void computeT(State& s, NeighborList& nl, const ContactLaw& law, double dt, bool
                  law.kn,
                  law.kt,
                  law.mu,
-                 dt};
+                 dt,
+                 nl.periodicY ? s.walls.topShift : 0.0,
+                 nl.periodicY ? s.walls.gap() : 0.0,
+                 nl.periodicY ? s.walls.topVx : 0.0,
+                 nl.periodicY ? s.walls.topVy : 0.0};
   const int rows = static_cast<int>(nl.rows());
   std::vector<ContactPower> rowPower(rows);
   // Each thread takes a contiguous chunk of rows. A row's forces are complete once its own
@@ -210,7 +219,9 @@ ContactPower storedContactPower(const State& s, const NeighborList& nl, const Co
       if (pk.fn <= 0) continue;
       const int32_t j = pk.partner;
       const double spin = friction ? p.R[i] * p.w[i] + p.R[j] * p.w[j] : 0.0;
-      const auto u = relativeVelocity(p.vx[j] - p.vx[i], p.vy[j] - p.vy[i], pk.nx, pk.ny, spin);
+      double dvx = p.vx[j] - p.vx[i], dvy = p.vy[j] - p.vy[i];
+      if (pk.imageY) dvx += pk.imageY * s.walls.topVx, dvy += pk.imageY * s.walls.topVy;
+      const auto u = relativeVelocity(dvx, dvy, pk.nx, pk.ny, spin);
       power.normal -= u.normal * pk.fn;
       if (friction) {
         const double pt = law.kt * nl.xi[k] * u.tangential;

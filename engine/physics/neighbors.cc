@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/physics/lees_edwards_images.h"
+
 namespace shearlab {
 
 bool NeighborList::stale(double maxDisp2, double gammaDot, double time) const {
@@ -20,6 +22,7 @@ void NeighborList::rebuild(State& s, double skinWidth, bool friction) {
   const size_t n = p.size();
   const double Lx = s.Lx;
   skin = skinWidth;
+  if (periodicY) wrapLeesEdwards(s);
 
   double rMax = 0, yMin = INFINITY, yMax = -INFINITY;
   for (size_t i = 0; i < n; ++i) {
@@ -33,7 +36,16 @@ void NeighborList::rebuild(State& s, double skinWidth, bool friction) {
   const double cut = maxContactDistance + skin;
   const int nxC = std::max(1, static_cast<int>(Lx / cut));
   const double cellW = Lx / nxC;
-  const int nyC = std::max(1, static_cast<int>((yMax - yMin) / cut) + 1);
+  // Walls: rows of height `cut` from the lowest centre. Lees-Edwards: rows tile [0, H) exactly
+  // (the top row meets row 0 through the seam); fewer than 3 rows make one row searched whole.
+  int nyC = std::max(1, static_cast<int>((yMax - yMin) / cut) + 1);
+  double rowH = cut;
+  if (periodicY) {
+    yMin = 0;
+    nyC = static_cast<int>(s.walls.gap() / cut);
+    if (nyC < 3) nyC = 1;
+    rowH = s.walls.gap() / nyC;
+  }
   const int cells = nxC * nyC;
 
   // Stable counting sort into row-major cell order.
@@ -41,7 +53,7 @@ void NeighborList::rebuild(State& s, double skinWidth, bool friction) {
   cellStart_.assign(cells + 1, 0);
   for (size_t i = 0; i < n; ++i) {
     const int cx = std::min(nxC - 1, static_cast<int>(p.x[i] / cellW));
-    const int cy = std::min(nyC - 1, static_cast<int>((p.y[i] - yMin) / cut));
+    const int cy = std::min(nyC - 1, static_cast<int>((p.y[i] - yMin) / rowH));
     cellOf_[i] = cy * nxC + cx;
     ++cellStart_[cellOf_[i] + 1];
   }
@@ -77,6 +89,10 @@ void NeighborList::rebuild(State& s, double skinWidth, bool friction) {
         start[i] = static_cast<int32_t>(pairs.size());
         split[i] = -1;
         const bool iFree = p.isFree(i);
+        if (periodicY && nyC == 1) {  // tiny box: every partner, through whichever image
+          oneRowPairs(s, i);
+          continue;
+        }
         for (int row = cy; row <= std::min(cy + 1, nyC - 1); ++row) {
           if (row == cy + 1) split[i] = static_cast<int32_t>(pairs.size());
           for (int q = 0; q < ncols; ++q) {
@@ -93,9 +109,13 @@ void NeighborList::rebuild(State& s, double skinWidth, bool friction) {
               const double dy = p.y[j] - p.y[i];
               const double rc = p.R[i] + p.R[j] + skin;
               if (dx * dx + dy * dy >= rc * rc) continue;
-              pairs.push_back(PairState{j, img, 0, 0, 0.0, 0.0, 0.0});
+              pairs.push_back(PairState{j, img, 0, 0, 0, 0.0, 0.0, 0.0});
             }
           }
+        }
+        if (periodicY && cy == nyC - 1) {  // the top row's row above: row 0's sheared image
+          split[i] = static_cast<int32_t>(pairs.size());
+          seamPairs(s, i, nxC, cellW, cut);
         }
       }
     }
@@ -108,15 +128,64 @@ void NeighborList::rebuild(State& s, double skinWidth, bool friction) {
   carryT.assign(n, 0.0);
 
   xi.assign(friction ? pairs.size() : 0, 0.0);
-  for (size_t i = 0; i < n; ++i) {
-    for (int32_t c = carriedStart_[i]; c < carriedStart_[i + 1]; ++c) {
-      const Carried& h = carried_[c];
-      for (int32_t k = start[i]; k < start[i + 1]; ++k) {
-        PairState& pk = pairs[k];
-        if (pk.partner != h.partner) continue;
+  restoreCarried(friction);
+
+  x0 = p.x;
+  y0 = p.y;
+  time0 = s.time;
+  ++builds;
+}
+
+void NeighborList::seamPairs(const State& s, int32_t i, int nxC, double cellW, double cut) {
+  const Particles& p = s.p;
+  const double Lx = s.Lx, H = s.walls.gap(), offset = s.walls.topShift;
+  // Row 0's image covers x_j + offset: the columns of x_i - offset -+ cut, each once.
+  const double xs = p.x[i] - offset;
+  const int c0 = static_cast<int>(std::floor((xs - cut) / cellW));
+  const int c1 = static_cast<int>(std::floor((xs + cut) / cellW));
+  const int count = std::min(nxC, c1 - c0 + 1);
+  for (int q = 0; q < count; ++q) {
+    const int cx = ((c0 + q) % nxC + nxC) % nxC;
+    for (int32_t j = cellStart_[cx]; j < cellStart_[cx + 1]; ++j) {
+      const double sx = p.x[j] + offset - p.x[i];
+      const int img = static_cast<int>(-std::round(sx / Lx));
+      const double dx = sx + img * Lx, dy = p.y[j] + H - p.y[i];
+      const double rc = p.R[i] + p.R[j] + skin;
+      if (dx * dx + dy * dy >= rc * rc) continue;
+      pairs.push_back(PairState{j, static_cast<int8_t>(img), 0, 1, 0, 0.0, 0.0, 0.0});
+    }
+  }
+}
+
+void NeighborList::oneRowPairs(const State& s, int32_t i) {
+  const Particles& p = s.p;
+  for (int32_t j = i + 1; j < static_cast<int32_t>(p.size()); ++j) {
+    const ShearedImage m = nearestShearedImage(p.x[j] - p.x[i], p.y[j] - p.y[i], s.Lx,
+                                               s.walls.gap(), s.walls.topShift);
+    const double rc = p.R[i] + p.R[j] + skin;
+    if (m.dx * m.dx + m.dy * m.dy >= rc * rc) continue;
+    pairs.push_back(PairState{j, static_cast<int8_t>(m.imageX), 0, static_cast<int8_t>(m.imageY), 0,
+                              0.0, 0.0, 0.0});
+  }
+}
+
+// Carried contacts are bucketed by the lower new index and oriented from it to the higher one;
+// a pair may now be owned by either end (a Lees-Edwards seam pair is owned by its top-row end).
+void NeighborList::restoreCarried(bool friction) {
+  const size_t n = start.size() - 1;
+  if (carried_.empty()) return;
+  for (size_t i = 0; i < n; ++i)
+    for (int32_t k = start[i]; k < start[i + 1]; ++k) {
+      PairState& pk = pairs[k];
+      const int32_t a = std::min<int32_t>(static_cast<int32_t>(i), pk.partner);
+      const int32_t b = std::max<int32_t>(static_cast<int32_t>(i), pk.partner);
+      for (int32_t c = carriedStart_[a]; c < carriedStart_[a + 1]; ++c) {
+        const Carried& h = carried_[c];
+        if (h.partner != b) continue;
+        const double sign = a == static_cast<int32_t>(i) ? 1.0 : -1.0;
         pk.fn = h.fn;
-        pk.nx = h.nx;
-        pk.ny = h.ny;
+        pk.nx = sign * h.nx;
+        pk.ny = sign * h.ny;
         if (friction) {
           xi[k] = h.xi;
           pk.sliding = h.sliding;
@@ -124,12 +193,6 @@ void NeighborList::rebuild(State& s, double skinWidth, bool friction) {
         break;
       }
     }
-  }
-
-  x0 = p.x;
-  y0 = p.y;
-  time0 = s.time;
-  ++builds;
 }
 
 void NeighborList::carryOver(const std::vector<int32_t>& oldStart, bool friction) {
@@ -165,15 +228,21 @@ void NeighborList::carryOver(const std::vector<int32_t>& oldStart, bool friction
     }
 }
 
-std::vector<std::pair<int32_t, int32_t>> bruteForcePairs(const State& s, double skin) {
+std::vector<std::pair<int32_t, int32_t>> bruteForcePairs(const State& s, double skin,
+                                                         bool periodicY) {
   std::vector<std::pair<int32_t, int32_t>> out;
   const Particles& p = s.p;
   for (size_t i = 0; i < p.size(); ++i)
     for (size_t j = i + 1; j < p.size(); ++j) {
       if (!p.isFree(i) && !p.isFree(j)) continue;
       double dx = p.x[j] - p.x[i];
-      dx -= s.Lx * std::round(dx / s.Lx);
-      const double dy = p.y[j] - p.y[i];
+      double dy = p.y[j] - p.y[i];
+      if (periodicY) {
+        const ShearedImage m = nearestShearedImage(dx, dy, s.Lx, s.walls.gap(), s.walls.topShift);
+        dx = m.dx, dy = m.dy;
+      } else {
+        dx -= s.Lx * std::round(dx / s.Lx);
+      }
       const double rc = p.R[i] + p.R[j] + skin;
       if (dx * dx + dy * dy < rc * rc)
         out.emplace_back(static_cast<int32_t>(i), static_cast<int32_t>(j));

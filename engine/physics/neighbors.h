@@ -16,7 +16,10 @@ struct PairState {
   int32_t partner;  // j > i in the current particle order
   int8_t image;     // dx = x[j] - x[i] + image * Lx
   uint8_t sliding;  // the Coulomb cap was reached (friction only)
-  int16_t unused;
+  // Lees-Edwards only (0 otherwise): j seen through the sheared image imageY boxes up, so
+  // dx += imageY * offset, dy = y[j] - y[i] + imageY * H, v_j += imageY (U, dH/dt).
+  int8_t imageY;
+  uint8_t unused;
   double fn;      // normal force; 0 means "not in contact"
   double nx, ny;  // unit normal from owner i to partner j
 };
@@ -42,6 +45,10 @@ class NeighborList {
   double maxContactDistance = 0;  // 2 R_max
   double skin = 0.3;
   int64_t builds = 0;
+  // Lees-Edwards box: periodic in y too, the image one box up shifted along x by
+  // s.walls.topShift and moving at (topVx, topVy) relative to the box (see lees_edwards.h).
+  // Set by the owner; rebuild() then wraps y (and x, v with it) into [0, H).
+  bool periodicY = false;
 
   // Sorts `s.p` into cell order, finds all pairs closer than R_i + R_j + skin (wall-wall
   // pairs excluded) and carries the contact state of surviving pairs over.
@@ -61,9 +68,16 @@ class NeighborList {
   std::vector<int32_t> order_, newOf_, cellOf_, cellStart_, carriedStart_;
   std::vector<Carried> carried_;
   void carryOver(const std::vector<int32_t>& oldStart, bool friction);
+  void restoreCarried(bool friction);
+  // Lees-Edwards: i's partners in row 0 seen one box up (i in the top row), or with one row
+  // only, every j > i through its nearest image.
+  void seamPairs(const State& s, int32_t i, int nxC, double cellW, double cut);
+  void oneRowPairs(const State& s, int32_t i);
 };
 
 // Every pair (i < j) closer than R_i + R_j + skin by brute force: the reference for tests.
-std::vector<std::pair<int32_t, int32_t>> bruteForcePairs(const State& s, double skin);
+// periodicY: minimum image through the Lees-Edwards images as well.
+std::vector<std::pair<int32_t, int32_t>> bruteForcePairs(const State& s, double skin,
+                                                         bool periodicY = false);
 
 }  // namespace shearlab

@@ -134,8 +134,10 @@ Sample measureSample(const SampleInputs& in, const IntervalSums& iv, const Conta
 
   // Bulk slab, a margin away from the wall surfaces. Positions are taken back to the step the
   // velocities and contact forces belong to (y_n = y - v_y dt).
-  const double lo = s.walls.yBottom + s.walls.surfaceBottom + in.bulkMargin;
-  const double hi = s.walls.yTop + s.walls.surfaceTop - in.bulkMargin;
+  // Lees-Edwards: no walls, every disk is bulk and phi is that of the whole box.
+  const double lo =
+      in.periodicY ? -INFINITY : s.walls.yBottom + s.walls.surfaceBottom + in.bulkMargin;
+  const double hi = in.periodicY ? INFINITY : s.walls.yTop + s.walls.surfaceTop - in.bulkMargin;
   auto yAtStep = [&](size_t i) { return p.y[i] - p.vy[i] * in.dt; };
   auto inBulk = [&](double y) { return y >= lo && y <= hi; };
   const double yOrigin = s.walls.yBottom;
@@ -146,7 +148,7 @@ Sample measureSample(const SampleInputs& in, const IntervalSums& iv, const Conta
   for (size_t i = 0; i < p.size(); ++i) {
     if (!p.isFree(i)) continue;
     const double y = yAtStep(i);
-    area += diskAreaInSlab(y, p.R[i], lo, hi);
+    area += in.periodicY ? M_PI * p.R[i] * p.R[i] : diskAreaInSlab(y, p.R[i], lo, hi);
     if (!inBulk(y)) continue;
     isBulk[i] = 1;
     ++bulk;
@@ -155,7 +157,8 @@ Sample measureSample(const SampleInputs& in, const IntervalSums& iv, const Conta
     omega += p.w[i];
   }
   out.bulk_disks = static_cast<double>(bulk);
-  out.phi = hi > lo ? area / ((hi - lo) * s.Lx) : nan;
+  const double slab = in.periodicY ? s.walls.gap() : hi - lo;
+  out.phi = hi > lo ? area / (slab * s.Lx) : nan;
   const double rate = in.gammaDot;  // D = 1
   out.L = bulk ? std::sqrt(dv2 / bulk) / rate : nan;
   out.omega_mean = bulk ? omega / bulk : nan;
@@ -176,7 +179,9 @@ Sample measureSample(const SampleInputs& in, const IntervalSums& iv, const Conta
       const double yc = yAtStep(i) + (p.R[i] - 0.5 * h) * nl.pairs[k].ny;
       if (!inBulk(yc)) continue;
       ++bulkContacts;
-      const double dvx = p.vx[j] - p.vx[i], dvy = p.vy[j] - p.vy[i];
+      double dvx = p.vx[j] - p.vx[i], dvy = p.vy[j] - p.vy[i];
+      if (nl.pairs[k].imageY)  // through the sheared image: its velocity (U, dH/dt) added
+        dvx += nl.pairs[k].imageY * s.walls.topVx, dvy += nl.pairs[k].imageY * s.walls.topVy;
       vr2Sum += dvx * dvx + dvy * dvy;
       const bool sliding = in.friction ? nl.pairs[k].sliding != 0 : true;
       if (!sliding) continue;

@@ -67,6 +67,7 @@ struct SampleInputs {
   double dt;
   double bulkMargin;
   bool preshear = false;
+  bool periodicY = false;  // Lees-Edwards: the bulk is the whole box, seam pairs via images
 };
 
 Sample measureSample(const SampleInputs& in, const IntervalSums& interval,

@@ -91,6 +91,15 @@ void checkBuildable(const Scene& s) {
   const double gap = static_cast<double>(s.N) * expectedDiskArea(s) / (kPackedPhi * Lx);
   std::ostringstream m;
   m.precision(3);
+  if (s.boundary == BoundaryKind::LeesEdwards) {  // images in x and y must not meet twice
+    const double H = static_cast<double>(s.N) * expectedDiskArea(s) / (directStartPhi(s) * Lx);
+    if (std::min(Lx, H) < minLx) {
+      m << "cannot build a Lees-Edwards box: it is " << Lx << " x " << H << " D (N = " << s.N
+        << ") but both sides must be at least " << minLx << " D; raise 'N'";
+      throw SceneError(m.str());
+    }
+    return;
+  }
   if (Lx < minLx) {
     m << "cannot build rough walls: the box is " << Lx << " D wide (N = " << s.N;
     if (s.Lx > 0)

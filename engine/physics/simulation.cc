@@ -4,6 +4,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "engine/physics/lees_edwards.h"
+#include "engine/physics/lees_edwards_images.h"
 #include "engine/physics/prepare.h"
 #include "engine/physics/rng.h"
 #include "engine/scene/scene_schema.h"
@@ -51,9 +53,14 @@ Simulation::Simulation(const Scene& scene, int threads) : Simulation(scene, thre
     phase_ = Phase::Sediment;
   } else {
     law_ = ContactLaw{scene_.kn(), scene_.kt(), 0.0};  // overlaps relax fastest without friction
-    placeDirect(state_, scene_, rng);
-    finishWalls(state_, scene_);
-    walls_ = std::make_unique<RoughWalls>(kPressure);
+    if (leesEdwards()) {
+      placeLeesEdwards(state_, scene_, rng);
+      makeLeesEdwards();
+    } else {
+      placeDirect(state_, scene_, rng);
+      finishWalls(state_, scene_);
+      walls_ = std::make_unique<RoughWalls>(kPressure);
+    }
     holdGap_ = true;  // the pre-shear adjusts the gap; here only the overlaps relax
     phase_ = Phase::Relax;
   }
@@ -68,6 +75,8 @@ Simulation::Simulation(const Scene& scene, const State& from, int threads)
       << "for N = " << scene_.N << "; set N to " << from.nFree;
     throw std::invalid_argument(m.str());
   }
+  if (leesEdwards())
+    throw std::invalid_argument("cannot warm-start a Lees-Edwards box (boundary \"lees_edwards\")");
   state_.p = from.p;
   state_.Lx = from.Lx;
   state_.nFree = from.nFree;
@@ -77,6 +86,11 @@ Simulation::Simulation(const Scene& scene, const State& from, int threads)
   law_ = ContactLaw{scene_.kn(), scene_.kt(), scene_.mu_p};
   rebuildNeighbors();
   startShear();
+}
+
+void Simulation::makeLeesEdwards() {
+  neighbors_.periodicY = true;
+  walls_ = std::make_unique<LeesEdwards>(kPressure, &neighbors_, &law_);
 }
 
 void Simulation::rebuildNeighbors() {
@@ -221,6 +235,10 @@ void Simulation::setTopWallDrag() {
   // 0.5 c_d L_x / H: the affine mode's stability needs eta_w >~ 0.1 z c_d L_x / (2 H).
   // At small J the model's own wall is the lighter one (a rate per strain is slow in time):
   // the pre-shear wall is never heavier than it.
+  if (leesEdwards()) {  // one barostat throughout, pre-shear or not
+    state_.walls.drag = leesEdwardsBoxDrag(scene_, state_);
+    return;
+  }
   const size_t topGrains = state_.p.countKind(Kind::TopWall);
   const double H = state_.walls.gap(), Lx = state_.Lx;
   const double modelDrag = RoughWalls::topWallDrag(scene_.wall_drag, topGrains);
@@ -251,9 +269,9 @@ void Simulation::stepShear() {
   in.previousValid = previousValid_;
   in.threads = threads_;
   const bool preshear = inPreshear();
-  in.affineDilation = preshear;
+  in.affineDilation = preshear || leesEdwards();  // the Lees-Edwards barostat is always on
   in.pressure = kPressure;
-  if (preshear) setTopWallDrag();  // follows H
+  if (preshear || leesEdwards()) setTopWallDrag();  // follows H
   last_ = integrator_.step(state_, neighbors_, walls_.get(), in);
   previousValid_ = true;
   maxDisp2_ = last_.maxDisp2;
@@ -276,6 +294,7 @@ const Sample& Simulation::takeSample() {
   SampleInputs in{&state_,           &neighbors_, law_.kn,           law_.friction(),
                   scene_.gammaDot(), scene_.dt(), scene_.bulk_margin};
   in.preshear = state_.step <= preshearEndStep_ && preshearEndStep_ > 0;
+  in.periodicY = leesEdwards();
   const double previousStrain = samples_.empty() ? 0.0 : samples_.back().strain;
   samples_.push_back(measureSample(in, interval_, minus(exact, contactsAtSample_)));
   if (rigidityDue(previousStrain)) {
@@ -380,6 +399,7 @@ std::shared_ptr<const Snapshot> Simulation::snapshot() const {
                                 friction ? -law_.kt * nl.xi[k] : 0.0, pk.nx, pk.ny,
                                 friction ? pk.sliding != 0 : true});
     }
+  if (leesEdwards()) wrapSnapshotLeesEdwards(*snap);
   if (!samples_.empty()) snap->latest = samples_.back();
   snap->checksum = snapshotChecksum(*snap);
   return snap;
@@ -543,7 +563,8 @@ void Simulation::load(BinaryReader& in) {
   ok = ok && nl.start.front() == 0 && static_cast<size_t>(nl.start.back()) == pairs;
   for (size_t k = 0; ok && k < pairs; ++k)
     ok = nl.pairs[k].partner >= 0 && static_cast<size_t>(nl.pairs[k].partner) < n &&
-         nl.pairs[k].image >= -1 && nl.pairs[k].image <= 1;
+         nl.pairs[k].image >= -1 && nl.pairs[k].image <= 1 && nl.pairs[k].imageY >= -1 &&
+         nl.pairs[k].imageY <= 1;
   for (size_t r = 0; ok && r + 1 < nl.rowStart.size(); ++r)
     ok = nl.rowStart[r] <= nl.rowStart[r + 1];
   ok = ok && nl.rowStart.front() == 0 && static_cast<size_t>(nl.rowStart.back()) == n;
@@ -555,7 +576,10 @@ void Simulation::load(BinaryReader& in) {
          std::isfinite(state_.p.R[i]);
   ok = ok && std::isfinite(state_.Lx) && state_.Lx > 0;
   if (!ok) throw CheckpointError("checkpoint state is inconsistent");
-  if (hasWalls) {
+  if (hasWalls && leesEdwards()) {
+    makeLeesEdwards();
+    walls_->reindex(state_);
+  } else if (hasWalls) {
     walls_ = std::make_unique<RoughWalls>(kPressure);
     walls_->reindex(state_);
   }

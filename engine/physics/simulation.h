@@ -110,6 +110,8 @@ class Simulation {
   double rmsFreeSpeed() const;
   double maxOverlap() const;
   bool rigidityDue(double previousStrain) const;
+  bool leesEdwards() const { return scene_.boundary == BoundaryKind::LeesEdwards; }
+  void makeLeesEdwards();
 
   Scene scene_;
   int threads_ = 1;
@@ -117,7 +119,7 @@ class Simulation {
   State state_;
   NeighborList neighbors_;
   ContactLaw law_;
-  std::unique_ptr<RoughWalls> walls_;
+  std::unique_ptr<Boundary> walls_;  // RoughWalls, or LeesEdwards (the sheared images)
   OverdampedExplicit integrator_;
   Sedimentation sedimentation_;
   bool previousValid_ = false;  // stored velocities belong to the previous step

@@ -27,7 +27,10 @@ struct Snapshot {
   int64_t step = 0;
   double time = 0, strain = 0, gammaDot = 0, mu_p = 0;
   double Lx = 0, yBottom = 0, yTop = 0, topShift = 0;
-  double bulkLo = 0, bulkHi = 0;                  // bulk slab used for statistics
+  double bulkLo = 0, bulkHi = 0;  // bulk slab used for statistics
+  // Lees-Edwards box [0, Lx) x [yBottom, yTop): its copies one box up are shifted by
+  // topShift along x (render/periodic_images.h draws them); no wall grains.
+  bool leesEdwards = false;
   std::vector<double> x, y, R, vx, vy, w, theta;  // x wrapped into [0, Lx)
   std::vector<uint8_t> kind;
   std::vector<SnapshotContact> contacts;

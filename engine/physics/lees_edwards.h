@@ -1,0 +1,45 @@
+// Lees-Edwards bulk shear at constant pressure (docs/physics.md, "Lees-Edwards box"). The box
+// reuses WallState: yBottom = 0 is the affine origin, yTop = H the box height, topShift the
+// image offset, topVx = U = gamma_dot H the image velocity, topVy = dH/dt, drag = eta_box.
+// The image row plays the top wall: the force the grains exert across the seam y = H is the
+// total (contact virial + drag) stress, so sigma = -F_x / Lx and p = F_y / Lx, and
+//   eta_box dH/dt = F_y - p L_x,  with the grains following affinely, V^a_y = y dH/dt / H.
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "engine/physics/boundaries.h"
+#include "engine/physics/contacts.h"
+#include "engine/physics/neighbors.h"
+#include "engine/physics/rng.h"
+#include "engine/scene/scene.h"
+
+namespace shearlab {
+
+class LeesEdwards final : public Boundary {
+ public:
+  // The list and law are the owner's and outlive this object (Simulation's members).
+  LeesEdwards(double pressure, const NeighborList* list, const ContactLaw* law)
+      : pressure_(pressure), list_(list), law_(law) {}
+  double affineOrigin(const State& s) const override { return s.walls.yBottom; }
+  // Force across the seam as the top wall's (bottom = minus top), U = gamma_dot H, and the
+  // barostat's dH/dt.
+  WallForces imposeVelocities(State& s, double gammaDot) override;
+  double externalPower(const State& s, const WallForces& f) const override;
+  void advance(State& s, double dt) override;
+  void reindex(const State& s) override;  // collects the seam pairs
+
+ private:
+  double pressure_;
+  const NeighborList* list_;
+  const ContactLaw* law_;
+  std::vector<int32_t> seam_;  // pair indices with imageY != 0
+};
+
+// eta_box for d ln H / d strain = rate (p_measured - p) / p: p L_x / (H gamma_dot rate).
+double leesEdwardsBoxDrag(const Scene& s, const State& st);
+// All N disks at directStartPhi, uniform random in a periodic box of L_x x H (no wall strips);
+// the box state (H, offset 0, at rest) in st.walls.
+void placeLeesEdwards(State& st, const Scene& s, Rng& rng);
+
+}  // namespace shearlab
