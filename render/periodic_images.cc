@@ -40,6 +40,12 @@ void addWithImage(std::vector<SegmentInstance>& out, const SegmentInstance& s, c
 
 }  // namespace
 
+XImages XImages::sheared(double yLo, double H, double offset) const {
+  XImages im = *this;
+  im.leesEdwards = true, im.yLo = yLo, im.H = H, im.offset = offset;
+  return im;
+}
+
 XImages XImages::covering(double Lx, double lo, double hi) {
   XImages im(Lx);
   im.every = true, im.lo = lo, im.hi = hi;
@@ -47,6 +53,17 @@ XImages XImages::covering(double Lx, double lo, double hi) {
 }
 
 void addDisk(std::vector<DiskInstance>& out, const DiskInstance& d, const XImages& im) {
+  if (im.leesEdwards) {  // the copy across the y seam, then the x images of both
+    XImages flat = im;
+    flat.leesEdwards = false;
+    addDisk(out, d, flat);
+    const double up = d.y - im.yLo < d.radius ? 1 : (im.yLo + im.H - d.y < d.radius ? -1 : 0);
+    if (up == 0) return;
+    DiskInstance copy = d;
+    copy.x += float(up * im.offset - im.Lx * std::floor((d.x + up * im.offset) / im.Lx));
+    copy.y += float(up * im.H);
+    return addDisk(out, copy, flat);
+  }
   if (im.every) return addCopies(out, d, d.x - d.radius, d.x + d.radius, im);
   const double Lx = im.Lx;
   out.push_back(d);
@@ -60,6 +77,18 @@ void addDisk(std::vector<DiskInstance>& out, const DiskInstance& d, const XImage
 }
 
 void addContactSegment(std::vector<SegmentInstance>& out, SegmentInstance s, const XImages& im) {
+  if (im.leesEdwards) {  // a contact across the y seam: to j's nearest image, and back
+    XImages flat = im;
+    flat.leesEdwards = false;
+    const double up = -std::round((s.y1 - s.y0) / im.H);
+    if (up == 0) return addContactSegment(out, s, flat);
+    s.x1 += float(up * im.offset), s.y1 += float(up * im.H);
+    addContactSegment(out, s, flat);
+    SegmentInstance back = s;
+    back.x0 -= float(up * im.offset), back.x1 -= float(up * im.offset);
+    back.y0 -= float(up * im.H), back.y1 -= float(up * im.H);
+    return addContactSegment(out, back, flat);
+  }
   const double dx = s.x1 - s.x0, Lx = im.Lx;
   s.x1 = float(s.x0 + dx - Lx * std::round(dx / Lx));
   addWithImage(out, s, im);

@@ -26,9 +26,14 @@ struct XImages {
   XImages(double Lx) : Lx(Lx) {}  // NOLINT(google-explicit-constructor): the common case
   // Every copy that meets x in [lo, hi].
   static XImages covering(double Lx, double lo, double hi);
+  // A Lees-Edwards box [yLo, yLo + H): also the copies one box up and down, shifted along x
+  // by +offset and -offset, for disks and contacts within reach of the y seam.
+  XImages sheared(double yLo, double H, double offset) const;
   double Lx;
   bool every = false;
   double lo = 0, hi = 0;
+  bool leesEdwards = false;
+  double yLo = 0, H = 0, offset = 0;
 };
 
 void addDisk(std::vector<DiskInstance>& out, const DiskInstance& d, const XImages& images);

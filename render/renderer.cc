@@ -178,9 +178,11 @@ void Renderer::draw(const Snapshot& snap, const ColorMode& mode, const RenderOpt
   const WorldToClip view = worldToClip(layout);
   // The period is the box's width, not the (zoomed or widened) world's.
   const double Lx = layout.cell.xMax - layout.cell.xMin;
-  const XImages images = layout.periodicImages
-                             ? XImages::covering(Lx, layout.world.xMin, layout.world.xMax)
-                             : XImages(Lx);
+  XImages images = layout.periodicImages
+                       ? XImages::covering(Lx, layout.world.xMin, layout.world.xMax)
+                       : XImages(Lx);
+  if (snap.leesEdwards)
+    images = images.sheared(snap.yBottom, snap.yTop - snap.yBottom, snap.topShift);
   const ViewOptions& v = options.view;
   const std::vector<DiskInstance> disks = diskInstances(snap, colors, v, images);
   const std::vector<SegmentInstance> contacts = contactSegments(snap, colors, view, v, images);

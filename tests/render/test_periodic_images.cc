@@ -31,6 +31,27 @@ TEST(PeriodicImages, ContactUsesTheMinimumImageAndIsDrawnFromBothSides) {
   EXPECT_EQ(out.size(), 1u);
 }
 
+TEST(PeriodicImages, LeesEdwardsAddsTheShearedCopyAcrossTheYSeam) {
+  const XImages box = XImages(10).sheared(0, 8, 3);  // image one box up shifted by 3
+  std::vector<DiskInstance> out;
+  addDisk(out, {5, 7.8f, 0.5f, 0, 0}, box);  // near the top: copy below at x - 3
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_NEAR(out[1].x, 2, 1e-5);
+  EXPECT_NEAR(out[1].y, -0.2f, 1e-5);
+  out.clear();
+  addDisk(out, {9, 0.2f, 0.5f, 0, 0}, box);  // near the bottom: copy above at x + 3, wrapped
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_NEAR(out[1].x, 2, 1e-5);
+  EXPECT_NEAR(out[1].y, 8.2f, 1e-5);
+  std::vector<SegmentInstance> seg;
+  addContactSegment(seg, {5, 7.8f, 2.2f, 0.1f, 0.05f, 0}, box);  // j's image up is at (5.2, 8.1)
+  ASSERT_EQ(seg.size(), 2u);
+  EXPECT_NEAR(seg[0].x1, 5.2f, 1e-5);
+  EXPECT_NEAR(seg[0].y1, 8.1f, 1e-5);
+  EXPECT_NEAR(seg[1].x0, 2, 1e-5);  // and drawn again from j's side
+  EXPECT_NEAR(seg[1].y0, -0.2f, 1e-5);
+}
+
 TEST(PeriodicImages, CoveringTakesEveryCopyThatMeetsTheView) {
   const XImages view = XImages::covering(10, -5, 15);
   std::vector<DiskInstance> out;
