@@ -73,6 +73,12 @@ TEST(Presets, WrongTypeNamesTheFieldAndTheType) {
             std::string::npos);
 }
 
+TEST(Presets, BadBoundaryNamesTheFieldAndItsValues) {
+  const std::string m = errorOf(R"({"boundary": "periodic"})");
+  EXPECT_NE(m.find("field 'boundary'"), std::string::npos) << m;
+  EXPECT_NE(m.find("one of \"walls\", \"lees_edwards\""), std::string::npos) << m;
+}
+
 TEST(Presets, OutOfRangeNamesTheAllowedRange) {
   const std::string m = errorOf(R"({"mu_p": -1})");
   EXPECT_NE(m.find("field 'mu_p' must be a number in [0, 100], got -1"), std::string::npos) << m;
