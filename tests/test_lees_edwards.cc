@@ -235,7 +235,7 @@ TEST(LeesEdwards, AffineFlowWithoutContactsGivesZeroStress) {
 }
 
 TEST(LeesEdwards, EnergyIdentityClosesAtEveryStep) {
-  // P_ext = sigma gamma_dot V - p dV/dt (the image row's work) = D_visc + D_cont per step.
+  // P_ext = -(U, dH/dt) . F_seam (the image row's work) = D_visc + D_cont per step.
   for (double mu : {0.0, 0.5}) {
     Simulation sim(bulkScene(150, mu, 0.05));
     sim.finishPreparation();
@@ -248,9 +248,6 @@ TEST(LeesEdwards, EnergyIdentityClosesAtEveryStep) {
       ASSERT_GT(std::abs(r.P_ext), 0.0);
       ASSERT_NEAR((r.P_ext - r.D_visc - c.total()) / scale, 0.0, 1e-11)
           << "mu_p " << mu << " step " << k;
-      const State& s = sim.state();
-      const double sigmaV = -r.walls.topX * s.walls.topVx, pdV = r.walls.topY * s.walls.topVy;
-      EXPECT_NEAR(r.P_ext, sigmaV - pdV, 1e-12 * scale);
     }
   }
 }
@@ -285,7 +282,7 @@ std::vector<char> stateBytes(const Simulation& sim) {
 }
 
 TEST(LeesEdwards, ThreadCountAndCheckpointResumeAreBitIdentical) {
-  const Scene scene = bulkScene(300, 0.5, 0.05, 0.6);
+  const Scene scene = bulkScene(300, 0.5, 0.05, 0.4);
   Simulation one(scene, 1), two(scene, 2);
   one.finishPreparation();
   one.advance(2000);

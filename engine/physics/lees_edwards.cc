@@ -12,26 +12,43 @@ void LeesEdwards::reindex(const State&) {
 }
 
 WallForces LeesEdwards::imposeVelocities(State& s, double gammaDot) {
-  // Force on the images of the seam pairs' partners from their owners, f = f_N n + f_T t.
-  WallForces f;
   const std::vector<PairState>& pairs = list_->pairs;
   const bool friction = !list_->xi.empty();
+  const Particles& p = s.p;
+  // Contact virial sum_pairs r_y f (f = f_N n + f_T t on j from i, r = (R_i + R_j - h) n).
+  double virialX = 0, virialY = 0;
+  for (size_t i = 0; i + 1 < list_->start.size(); ++i)
+    for (int32_t k = list_->start[i]; k < list_->start[i + 1]; ++k) {
+      const PairState& pk = pairs[k];
+      if (pk.fn <= 0) continue;
+      const double fT = friction ? -law_->kt * list_->xi[k] : 0.0;
+      const double ry = (p.R[i] + p.R[pk.partner] - pk.fn / law_->kn) * pk.ny;
+      virialX += ry * (pk.fn * pk.nx - fT * pk.ny);
+      virialY += ry * (pk.fn * pk.ny + fT * pk.nx);
+    }
+  // Force on the images of the seam pairs' partners from their owners: the boundary's work.
+  seamX_ = seamY_ = 0;
   for (int32_t k : seam_) {
     const PairState& pk = pairs[k];
     if (pk.fn <= 0) continue;
     const double fT = friction ? -law_->kt * list_->xi[k] : 0.0;
-    f.topX += pk.imageY * (pk.fn * pk.nx - fT * pk.ny);
-    f.topY += pk.imageY * (pk.fn * pk.ny + fT * pk.nx);
+    seamX_ += pk.imageY * (pk.fn * pk.nx - fT * pk.ny);
+    seamY_ += pk.imageY * (pk.fn * pk.ny + fT * pk.nx);
   }
+  // Booked as the top wall's force, so that sigma = -top_x / L_x = -virial_x / A and
+  // p = top_y / L_x = virial_y / A come out of the walls' observables (bottom = -top).
+  const double H = s.walls.gap();
+  WallForces f;
+  f.topX = virialX / H, f.topY = virialY / H;
   f.bottomX = -f.topX, f.bottomY = -f.topY;
-  s.walls.topVx = gammaDot * s.walls.gap();
+  s.walls.topVx = gammaDot * H;
   s.walls.topVy = (f.topY - pressure_ * s.Lx) / s.walls.drag;
   return f;
 }
 
-double LeesEdwards::externalPower(const State& s, const WallForces& f) const {
-  // The image row pushes the grains with -f while moving at (U, dH/dt): sigma U L_x - p L_x dH/dt.
-  return -(s.walls.topVx * f.topX + s.walls.topVy * f.topY);
+double LeesEdwards::externalPower(const State& s, const WallForces&) const {
+  // The image row pushes the grains with -F_seam while moving at (U, dH/dt).
+  return -(s.walls.topVx * seamX_ + s.walls.topVy * seamY_);
 }
 
 void LeesEdwards::advance(State& s, double dt) {
