@@ -57,14 +57,17 @@ TEST_P(ShippedPreset, PreparesAndShearsItsFirstStrainsWithinTheGuards) {
   }
   EXPECT_GT(samples, 0);
   // No free disk got out through a wall: none beyond the outermost grain of either wall (a
-  // one-grain wall strip has holes that disks squeeze through; docs/reliability.md).
-  const Particles& p = sim.state().p;
-  const auto top = p.heightRange(Kind::TopWall), bottom = p.heightRange(Kind::BottomWall);
-  ASSERT_TRUE(top && bottom) << "both walls have grains";
-  int escaped = 0;
-  for (size_t i = 0; i < p.size(); ++i)
-    escaped += p.isFree(i) && (p.y[i] > top->second || p.y[i] < bottom->first);
-  EXPECT_EQ(escaped, 0) << GetParam() << ": free disks beyond the outermost wall grains";
+  // one-grain wall strip has holes that disks squeeze through; docs/reliability.md). A
+  // Lees-Edwards box has no walls.
+  if (scene.boundary == BoundaryKind::Walls) {
+    const Particles& p = sim.state().p;
+    const auto top = p.heightRange(Kind::TopWall), bottom = p.heightRange(Kind::BottomWall);
+    ASSERT_TRUE(top && bottom) << "both walls have grains";
+    int escaped = 0;
+    for (size_t i = 0; i < p.size(); ++i)
+      escaped += p.isFree(i) && (p.y[i] > top->second || p.y[i] < bottom->first);
+    EXPECT_EQ(escaped, 0) << GetParam() << ": free disks beyond the outermost wall grains";
+  }
   EXPECT_TRUE(sim.warnings().empty()) << GetParam() << ": " << sim.warnings().front();
   // The guard's bound is the preset's own; a preset that needs to raise it says why.
   EXPECT_LT(overlapMax, scene.max_overlap);
