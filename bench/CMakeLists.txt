@@ -1,5 +1,6 @@
 # Google Benchmark kernels. Run: ./build/bench/shearlab_bench (see docs/benchmarks.md).
-add_executable(shearlab_bench engine_throughput.cc rigidity.cc steady_state.cc bench_states.cc)
+add_executable(shearlab_bench engine_throughput.cc boundary_module.cc rigidity.cc steady_state.cc
+                              bench_states.cc)
 target_link_libraries(shearlab_bench PRIVATE shearlab_engine benchmark::benchmark)
 
 add_executable(shearlab_instructions instruction_count.cc bench_states.cc)

@@ -55,4 +55,21 @@ std::unique_ptr<Simulation> shearedState(int64_t N, double mu, int threads, doub
   return Simulation::restore(scene, in, threads);
 }
 
+std::unique_ptr<Simulation> shearedBulkState(int64_t N, double mu, int threads) {
+  static std::map<std::pair<int64_t, double>, std::vector<char>> cache;
+  Scene scene = benchScene(N, mu);
+  scene.boundary = BoundaryKind::LeesEdwards;
+  auto& saved = cache[{N, mu}];
+  if (saved.empty()) {
+    Simulation sim(scene, 2);
+    sim.finishPreparation();
+    for (int k = 0; k < 2000; ++k) sim.step();
+    BinaryWriter w;
+    sim.save(w);
+    saved = w.bytes();
+  }
+  BinaryReader in(saved.data(), saved.size());
+  return Simulation::restore(scene, in, threads);
+}
+
 }  // namespace shearlab::bench

@@ -13,5 +13,7 @@ namespace shearlab::bench {
 Scene benchScene(int64_t N, double mu, double aspect = 1.0);
 // A copy of the prepared, sheared state for (N, mu, aspect), running on `threads` threads.
 std::unique_ptr<Simulation> shearedState(int64_t N, double mu, int threads, double aspect = 1.0);
+// The same scene in a Lees-Edwards box (boundary "lees_edwards"), prepared and sheared alike.
+std::unique_ptr<Simulation> shearedBulkState(int64_t N, double mu, int threads);
 
 }  // namespace shearlab::bench
