@@ -4,7 +4,8 @@
 # and phi (bulk slab for walls, the whole box for LE) with block error bars, their difference
 # in combined sigmas, and whether the wall run's velocity profile (profiles.json) is banded:
 # the local shear rate from linear fits over the lower, middle and upper third of the bulk
-# slab, banded when the largest and smallest differ by more than a factor 2.
+# slab, banded when the largest and smallest differ by more than a factor 2. Also the walls'
+# bulk-slab contact shear stress (profiles.json), the quantity the Lees-Edwards virial matches.
 # Usage: bash bench/walls_vs_bulk.sh [BIN] [N] [STRAIN] [POINTS] [THREADS]
 #   POINTS: "mu_p:J ..." (default "0.5:0.01 0.5:0.05 0.1:0.01")
 set -euo pipefail
@@ -57,6 +58,13 @@ banded = len(ok) == 3 and (min(ok) <= 0 or max(ok) / min(ok) > 2)
 print("%-6s %-6s | %-17s %-17s %-6s | %-17s %-17s %-6s | %.2f %.2f %.2f %s" % (
     mu, J, cell(w, "mu"), cell(b, "mu"), sig("mu"), cell(w, "phi"), cell(b, "phi"), sig("phi"),
     rates[0], rates[1], rates[2], "BANDED" if banded else "no banding"))
+# The walls' bulk: contact shear stress of the planes in the bulk slab (profiles.json sigma_xy,
+# the drag of the layers above each plane apart), over the walls' p.
+sx = [v for yy, v in zip(y, p["sigma_xy"]) if lo <= yy <= hi and v is not None]
+mu_bulk = sum(sx) / len(sx) / w["p"]["mean"]
+print("       walls: bulk-slab contact stress / p = %.4f (LE mu %.4f, %+.1f%%); wall mu - that = %.4f"
+      " is the drag of the slipping wall layers" % (mu_bulk, b["mu"]["mean"],
+      100 * (b["mu"]["mean"] / mu_bulk - 1), w["mu"]["mean"] - mu_bulk))
 print("       steady: walls %s from strain %.1f, LE %s from strain %.1f; H walls %.1f, LE %.1f" % (
     w["steady_state"]["reached"], w["steady_state"]["start_strain"],
     b["steady_state"]["reached"], b["steady_state"]["start_strain"], w["H"]["mean"], b["H"]["mean"]))
