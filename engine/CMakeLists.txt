@@ -7,6 +7,8 @@ add_library(shearlab_engine STATIC
   io/checkpoint.cc
   physics/boundaries.cc
   physics/contacts.cc
+  physics/inertial_integrator.cc
+  physics/inertial_observables.cc
   physics/integrators.cc
   physics/neighbors.cc
   physics/observables.cc

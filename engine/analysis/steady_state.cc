@@ -274,6 +274,7 @@ const Ratio kDissipations[] = {
     {"Dt_slid", [](const Sample& s) { return s.D_slid; }, nullptr},
     {"Dt_roll", [](const Sample& s) { return s.D_roll; }, nullptr},
     {"Dt_cont", [](const Sample& s) { return s.D_slid + s.D_roll; }, nullptr},
+    {"Dt_coll", [](const Sample& s) { return s.D_coll; }, nullptr},  // inertial only
 };
 
 // Means and errors of every observable over the window's blocks.
@@ -348,10 +349,13 @@ void fillValues(const std::vector<Sample>& s, const Blocks& b, SteadyState& out)
     e.error = meanAndError(ratios).error;
     out.values[r.name] = e;
   }
-  double P = 0, Dv = 0, Ds = 0, Dr = 0;
-  for (size_t k = b.first; k < b.n; ++k)
+  double P = 0, Dv = 0, Ds = 0, Dr = 0, inertial = 0;
+  for (size_t k = b.first; k < b.n; ++k) {
     P += s[k].P_ext, Dv += s[k].D_visc, Ds += s[k].D_slid, Dr += s[k].D_roll;
-  out.energyResidual = std::abs(P - Dv - Ds - Dr) / P;
+    // Inertial runs: collisions and the kinetic energy's change (null, skipped, otherwise).
+    if (std::isfinite(s[k].D_coll)) inertial += s[k].D_coll + s[k].dEkin_dt;
+  }
+  out.energyResidual = std::abs(P - Dv - Ds - Dr - inertial) / P;
 }
 
 SteadyState judgeWindow(const std::vector<Sample>& s, const Prefix& pre, double fromStrain,

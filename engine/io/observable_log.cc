@@ -88,6 +88,14 @@ json observableDescriptions() {
        "rotation rate of the rigid clusters of >= 10 disks (least squares on their velocities, "
        "size-weighted) relative to the affine -gamma_dot/2, in gamma_dot: 0 turns with the flow's "
        "vorticity, 0.5 does not turn"},
+      {"I", "inertial number gamma_dot D sqrt(rho / p), measured p (null unless inertial)"},
+      {"St", "Stokes number I^2 / J (null unless inertial)"},
+      {"E_kin", "kinetic energy of the free disks, translation + rotation, lab frame"},
+      {"E_kin_na", "kinetic energy relative to the affine flow V^a, omega^a"},
+      {"dEkin_dt", "change of E_kin over the interval / its duration"},
+      {"D_coll", "dissipation of the normal dashpots (restitution e) (interval mean)"},
+      {"D_int", "leapfrog term sum m dV^2 / (2 dt): closes the per-step balance with D_normal"},
+      {"Dt_coll", "D_coll / (Omega p gamma_dot)"},
   };
 }
 

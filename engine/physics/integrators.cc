@@ -91,29 +91,33 @@ void integrateAll(State& s, const NeighborList& nl, const AffineFlow& flow, doub
 
 }  // namespace
 
+AffineFlow applyBoundary(State& s, Boundary* boundary, const StepInputs& in, StepRecord& rec) {
+  AffineFlow flow{in.gammaDot, 0.0};
+  if (!boundary) return flow;
+  flow.origin = boundary->affineOrigin(s);
+  rec.walls = boundary->imposeVelocities(s, in.gammaDot);
+  if (in.holdTopWall) s.walls.topVy = 0;
+  if (in.affineDilation) {
+    const double meanLoad = 0.5 * (rec.walls.topY - rec.walls.bottomY);
+    s.walls.topVy = (meanLoad - in.pressure * s.Lx) / s.walls.drag;
+    flow.dilation = s.walls.topVy / s.walls.gap();
+  }
+  if (in.maxDisplacement > 0) {  // preparation: the wall obeys the same cap
+    double& vy = s.walls.topVy;
+    if (std::abs(vy) * in.dt > in.maxDisplacement)
+      vy = std::copysign(in.maxDisplacement / in.dt, vy);
+  }
+  rec.P_ext = boundary->externalPower(s, rec.walls);
+  return flow;
+}
+
 StepRecord OverdampedExplicit::step(State& s, NeighborList& nl, Boundary* boundary,
                                     const StepInputs& in) {
   StepRecord rec;
   rec.gap = s.walls.gap();
   computeContactForces(s, nl, in.law, in.dt, in.previousValid, rec.previousContacts, in.threads);
   if (in.sedimentation) applySedimentation(s, *in.sedimentation);
-  AffineFlow flow{in.gammaDot, 0.0};
-  if (boundary) {
-    flow.origin = boundary->affineOrigin(s);
-    rec.walls = boundary->imposeVelocities(s, in.gammaDot);
-    if (in.holdTopWall) s.walls.topVy = 0;
-    if (in.affineDilation) {
-      const double meanLoad = 0.5 * (rec.walls.topY - rec.walls.bottomY);
-      s.walls.topVy = (meanLoad - in.pressure * s.Lx) / s.walls.drag;
-      flow.dilation = s.walls.topVy / s.walls.gap();
-    }
-    if (in.maxDisplacement > 0) {  // preparation: the wall obeys the same cap
-      double& vy = s.walls.topVy;
-      if (std::abs(vy) * in.dt > in.maxDisplacement)
-        vy = std::copysign(in.maxDisplacement / in.dt, vy);
-    }
-    rec.P_ext = boundary->externalPower(s, rec.walls);
-  }
+  const AffineFlow flow = applyBoundary(s, boundary, in, rec);
   const bool friction = in.law.friction();
   const bool capped = in.maxDisplacement > 0;
   if (friction && capped)

@@ -40,7 +40,17 @@ struct StepRecord {
   double D_visc = 0;    // viscous dissipation, exact form
   double gap = 0;       // H at the start of the step
   double maxDisp2 = 0;  // largest squared non-affine displacement since the neighbour build
+  // Inertial mode only (zero otherwise): collisional (dashpot) dissipation, the change of the
+  // kinetic energy over the step, and the scheme's own term sum m |dV|^2 / (2 dt) + rotation,
+  // so that P_ext = D_visc + D_cont + D_coll + kineticChange / dt + D_int exactly.
+  double D_coll = 0;
+  double kineticChange = 0;
+  double D_int = 0;
 };
+
+// The boundary part of a step, shared by the integrators: after the force pass, the wall
+// forces and velocities, the affine flow they imply, and P_ext, into `rec`.
+AffineFlow applyBoundary(State& s, Boundary* boundary, const StepInputs& in, StepRecord& rec);
 
 class Integrator {
  public:

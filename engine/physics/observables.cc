@@ -1,5 +1,7 @@
 #include "engine/physics/observables.h"
 
+#include "engine/physics/inertial_observables.h"
+
 #include <algorithm>
 #include <cmath>
 #include <iterator>
@@ -16,6 +18,9 @@ void IntervalSums::add(const StepRecord& r) {
   bottomX += r.walls.bottomX;
   bottomY += r.walls.bottomY;
   gap += r.gap;
+  D_coll += r.D_coll;
+  D_int += r.D_int;
+  kineticChange += r.kineticChange;
 }
 
 namespace {
@@ -65,6 +70,14 @@ constexpr SampleField kSampleFields[] = {
     {"rigid_largest_share", &Sample::rigid_largest_share},
     {"rigid_spanning", &Sample::rigid_spanning},
     {"rigid_rotation", &Sample::rigid_rotation},
+    {"I", &Sample::I},
+    {"St", &Sample::St},
+    {"E_kin", &Sample::E_kin},
+    {"E_kin_na", &Sample::E_kin_na},
+    {"dEkin_dt", &Sample::dEkin_dt},
+    {"D_coll", &Sample::D_coll},
+    {"D_int", &Sample::D_int},
+    {"Dt_coll", &Sample::Dt_coll},
 };
 }  // namespace
 
@@ -194,6 +207,7 @@ Sample measureSample(const SampleInputs& in, const IntervalSums& iv, const Conta
   out.chi = bulkContacts ? static_cast<double>(slidingBulk) / bulkContacts : nan;
   out.L_T = slidingBulk ? uTSum / slidingBulk / rate : nan;
   out.L_R = bulkContacts ? std::sqrt(vr2Sum / bulkContacts) / rate : nan;
+  if (in.density > 0) measureInertial(in, iv, out);
   return out;
 }
 

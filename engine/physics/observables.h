@@ -19,6 +19,7 @@ namespace shearlab {
 struct IntervalSums {
   int64_t steps = 0;
   double P_ext = 0, D_visc = 0, topX = 0, topY = 0, bottomX = 0, bottomY = 0, gap = 0;
+  double D_coll = 0, D_int = 0, kineticChange = 0;  // inertial mode
   void add(const StepRecord& r);
 };
 
@@ -49,6 +50,12 @@ struct Sample {
   double rigid_largest_share = NAN;  // free disks of the largest cluster / free disks
   double rigid_spanning = NAN;       // 1 if one cluster contains both walls
   double rigid_rotation = NAN;       // clusters >= 10 disks: (Omega + gamma_dot/2) / gamma_dot
+  // Inertial mode (engine/physics/inertial_observables.h); NaN in overdamped runs.
+  double I = NAN, St = NAN;            // inertial number gamma_dot D sqrt(rho/p), St = I^2 / J
+  double E_kin = NAN, E_kin_na = NAN;  // kinetic energy: lab frame, relative to the affine flow
+  double dEkin_dt = NAN;               // (E_kin change over the interval) / its duration
+  double D_coll = NAN, D_int = NAN;    // dashpot dissipation; the leapfrog's sum m dV^2 / (2 dt)
+  double Dt_coll = NAN;                // D_coll / (Omega p gamma_dot)
 
   // Every field by its log name, in log order (the JSONL writer and the averages use this).
   std::vector<std::pair<const char*, double>> fields() const;
@@ -67,6 +74,7 @@ struct SampleInputs {
   double dt;
   double bulkMargin;
   bool preshear = false;
+  double density = 0;  // > 0: inertial mode (disk mass rho pi R^2)
 };
 
 Sample measureSample(const SampleInputs& in, const IntervalSums& interval,

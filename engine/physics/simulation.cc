@@ -254,7 +254,12 @@ void Simulation::stepShear() {
   in.affineDilation = preshear;
   in.pressure = kPressure;
   if (preshear) setTopWallDrag();  // follows H
-  last_ = integrator_.step(state_, neighbors_, walls_.get(), in);
+  if (scene_.inertial()) {
+    inertial_.setMaterial({scene_.density, scene_.restitution});
+    last_ = inertial_.step(state_, neighbors_, walls_.get(), in);
+  } else {
+    last_ = integrator_.step(state_, neighbors_, walls_.get(), in);
+  }
   previousValid_ = true;
   maxDisp2_ = last_.maxDisp2;
   if (countLagged_) contactsLagged_ += last_.previousContacts;
@@ -276,6 +281,7 @@ const Sample& Simulation::takeSample() {
   SampleInputs in{&state_,           &neighbors_, law_.kn,           law_.friction(),
                   scene_.gammaDot(), scene_.dt(), scene_.bulk_margin};
   in.preshear = state_.step <= preshearEndStep_ && preshearEndStep_ > 0;
+  if (scene_.inertial()) in.density = scene_.density;
   const double previousStrain = samples_.empty() ? 0.0 : samples_.back().strain;
   samples_.push_back(measureSample(in, interval_, minus(exact, contactsAtSample_)));
   if (rigidityDue(previousStrain)) {
@@ -417,8 +423,9 @@ void Simulation::changeParameters(const Scene& next) {
 // ---- checkpoint state ---------------------------------------------------------------------
 
 namespace {
-constexpr uint32_t kStateFormat =
-    4;  // 2: Sample gained gamma_dot, Omega, D~, preshear; 3: rigid_*; 4: rigid_rotation
+// 2: Sample gained gamma_dot, Omega, D~, preshear; 3: rigid_*; 4: rigid_rotation; 5: the
+// inertial mode's Sample, StepRecord and IntervalSums fields
+constexpr uint32_t kStateFormat = 5;
 
 void putParticles(BinaryWriter& o, const Particles& p) {
   for (auto* a : {&p.x, &p.y, &p.R, &p.vx, &p.vy, &p.w, &p.theta, &p.fx, &p.fy, &p.tq}) o.put(*a);

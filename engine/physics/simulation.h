@@ -13,6 +13,7 @@
 #include "engine/io/binary_io.h"
 #include "engine/physics/boundaries.h"
 #include "engine/physics/contacts.h"
+#include "engine/physics/inertial_integrator.h"
 #include "engine/physics/integrators.h"
 #include "engine/physics/neighbors.h"
 #include "engine/physics/observables.h"
@@ -118,7 +119,8 @@ class Simulation {
   NeighborList neighbors_;
   ContactLaw law_;
   std::unique_ptr<RoughWalls> walls_;
-  OverdampedExplicit integrator_;
+  OverdampedExplicit integrator_;  // preparation, and the shear unless the scene is inertial
+  InertialExplicit inertial_;
   Sedimentation sedimentation_;
   bool previousValid_ = false;  // stored velocities belong to the previous step
   bool countLagged_ = false;    // the previous step's contact power belongs to the shear

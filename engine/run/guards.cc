@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/physics/drag.h"
+#include "engine/physics/inertia.h"
 #include "engine/physics/prepare.h"
 #include "engine/physics/rng.h"
 #include "engine/physics/simulation.h"
@@ -185,10 +186,15 @@ StabilityEstimate explicitStability(const Simulation& sim, int iterations) {
   const size_t n = p.size(), wall = 3 * n;
   const auto topWall = static_cast<uint8_t>(Kind::TopWall);
   std::vector<double> wt(n, 0.0), wr(n, 0.0);  // 1/sqrt(drag) per degree of freedom; 0: fixed
+  // The inertial step (implicit drag) is stable below dt^2 K < 4 m + 2 c_d dt: the same test
+  // with the drag c_d + 2 m / dt (and (4/3) c_d R^2 + 2 I / dt for rotation).
+  const double dt = sim.dt();
+  const double rho = sim.shearing() && sim.scene().inertial() ? sim.scene().density : 0.0;
   for (size_t i = 0; i < n; ++i)
     if (p.isFree(i)) {
-      wt[i] = 1 / std::sqrt(translationalDrag());
-      if (friction) wr[i] = 1 / std::sqrt(rotationalDrag(p.R[i]));
+      wt[i] = 1 / std::sqrt(translationalDrag() + 2 * diskMass(rho, p.R[i]) / dt);
+      if (friction)
+        wr[i] = 1 / std::sqrt(rotationalDrag(p.R[i]) + 2 * diskMomentOfInertia(rho, p.R[i]) / dt);
     }
   // In the pre-shear the packing follows the wall affinely: that mode is soft by construction
   // (Simulation::setTopWallDrag), and relative to it the wall is as good as fixed.

@@ -55,6 +55,10 @@ std::vector<std::string> checkSceneConsistency(const Scene& s) {
         "field 'Lx' must be at least 6 D (or 0 for automatic): periodic images must not "
         "interact twice");
   }
+  if (!s.inertial() && (s.density != Scene{}.density || s.restitution != Scene{}.restitution))
+    fail(
+        "fields 'density' and 'restitution' apply only with integrator \"inertial\" (the "
+        "scene's integrator is \"overdamped_explicit\")");
   return errors;
 }
 

@@ -12,7 +12,7 @@ namespace shearlab {
 enum class SizeDistribution { Uniform, Bidisperse };
 enum class Preparation { Sediment, Direct };
 enum class InitialLayout { Lattice, Random };
-enum class IntegratorKind { OverdampedExplicit };
+enum class IntegratorKind { OverdampedExplicit, Inertial };
 enum class BoundaryKind { Walls };
 
 // Drag coefficient of the study: c_d = 3 pi / (1 - phi0), phi0 = 0.76.
@@ -61,6 +61,8 @@ struct Scene {
 
   // Numerics and sampling
   IntegratorKind integrator = IntegratorKind::OverdampedExplicit;
+  double density = 1.0;      // inertial: rho, disk mass rho pi R^2 [eta0^2 / (p D^2)]
+  double restitution = 0.5;  // inertial: normal restitution coefficient e of a collision
   BoundaryKind boundary = BoundaryKind::Walls;
   double skin = 0.2;
   double sample_every = 0.05;    // strain between samples
@@ -76,6 +78,7 @@ struct Scene {
   double gammaDot() const { return J * kPressure / kViscosity; }
   double dt() const { return dt_factor * kViscosity * kDragCoefficient / kn(); }
   bool friction() const { return mu_p > 0.0; }
+  bool inertial() const { return integrator == IntegratorKind::Inertial; }
   int64_t stepsPerStrain() const;
   int64_t shearSteps() const;
   int64_t stepsPerSample() const;

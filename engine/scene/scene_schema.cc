@@ -153,7 +153,19 @@ std::vector<FieldSpec> makeFields() {
       live(number("preshear_rate", &Scene::preshear_rate, "-",
                   "Barostat of the pre-shear: d ln H / d strain = preshear_rate (p_top - p) / p.",
                   1e-3, 10, true)),
-      choice("integrator", &Scene::integrator, {"overdamped_explicit"}, "Time integration scheme."),
+      choice("integrator", &Scene::integrator, {"overdamped_explicit", "inertial"},
+             "Time integration scheme: overdamped_explicit (force balance, the study's model) "
+             "or inertial (disks with mass, leapfrog with implicit drag, restitution e; "
+             "preparation stays overdamped)."),
+      // Added with the inertial mode: hashed only when set, so older scenes keep their hashes.
+      hashedWhenSet(number("density", &Scene::density, "eta0^2/(p D^2)",
+                           "Inertial: disk mass per area rho (mass rho pi R^2); St = rho "
+                           "gamma_dot D^2 / eta0.",
+                           0, 1e9, true)),
+      hashedWhenSet(number("restitution", &Scene::restitution, "-",
+                           "Inertial: normal restitution coefficient e of a binary collision "
+                           "(a dashpot on the normal spring; 1: elastic).",
+                           0, 1, true)),
       choice("boundary", &Scene::boundary, {"walls"},
              "Boundary conditions: rough walls at imposed shear rate and pressure."),
       live(number("skin", &Scene::skin, "D",

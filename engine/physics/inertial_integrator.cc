@@ -1,0 +1,115 @@
+#include "engine/physics/inertial_integrator.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/physics/drag.h"
+#include "engine/physics/inertia.h"
+
+namespace shearlab {
+namespace {
+
+// Adds the dashpot -c_n u_N n (on j; the opposite on i) of every contact to the forces, with
+// u_N from the stored (previous half-step) velocities and this step's normal. Returns nothing:
+// the per-pair forces stay in `dashpot` for the dissipation once the new velocities exist.
+void addDashpots(State& s, const NeighborList& nl, double kn, const InertialMaterial& mat,
+                 std::vector<double>& dashpot) {
+  Particles& p = s.p;
+  dashpot.assign(nl.pairs.size(), 0.0);
+  if (!(mat.restitution < 1.0)) return;
+  const double zeta = dampingRatio(mat.restitution);
+  auto mass = [&](size_t i) { return p.isFree(i) ? diskMass(mat.density, p.R[i]) : 0.0; };
+  for (size_t i = 0; i + 1 < nl.start.size(); ++i)
+    for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
+      const PairState& pk = nl.pairs[k];
+      if (!(pk.fn > 0)) continue;
+      const size_t j = static_cast<size_t>(pk.partner);
+      const double uN = (p.vx[j] - p.vx[i]) * pk.nx + (p.vy[j] - p.vy[i]) * pk.ny;
+      const double f = -normalDamping(zeta, kn, reducedMass(mass(i), mass(j))) * uN;
+      dashpot[k] = f;
+      p.fx[j] += f * pk.nx, p.fy[j] += f * pk.ny;
+      p.fx[i] -= f * pk.nx, p.fy[i] -= f * pk.ny;
+    }
+}
+
+// -sum u_N f over the dashpots with the new velocities: the same pairing of force and velocity
+// as the lagged contact power of the springs, so the per-step identity closes exactly.
+double dashpotDissipation(const State& s, const NeighborList& nl,
+                          const std::vector<double>& dashpot) {
+  const Particles& p = s.p;
+  double d = 0;
+  for (size_t i = 0; i + 1 < nl.start.size(); ++i)
+    for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
+      if (dashpot[k] == 0) continue;
+      const PairState& pk = nl.pairs[k];
+      const size_t j = static_cast<size_t>(pk.partner);
+      const double uN = (p.vx[j] - p.vx[i]) * pk.nx + (p.vy[j] - p.vy[i]) * pk.ny;
+      d -= uN * dashpot[k];
+    }
+  return d;
+}
+
+}  // namespace
+
+StepRecord InertialExplicit::step(State& s, NeighborList& nl, Boundary* boundary,
+                                  const StepInputs& in) {
+  StepRecord rec;
+  rec.gap = s.walls.gap();
+  computeContactForces(s, nl, in.law, in.dt, in.previousValid, rec.previousContacts, in.threads);
+  addDashpots(s, nl, in.law.kn, material_, dashpot_);
+  const AffineFlow flow = applyBoundary(s, boundary, in, rec);
+
+  Particles& p = s.p;
+  const double dt = in.dt, cd = material_.dragScale * translationalDrag(), wa = flow.omega();
+  const bool friction = in.law.friction();
+  const double sinceBuild = s.time + dt - nl.time0;
+  const double affineShift = flow.gammaDot * sinceBuild;
+  double dvisc = 0, dK = 0, dInt = 0, maxDisp2 = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    const uint8_t kind = p.kind[i];
+    double vx = 0, vy = 0, w = 0;
+    if (kind == static_cast<uint8_t>(Kind::Free)) {
+      const double R = p.R[i];
+      const double m = diskMass(material_.density, R), a = m / dt;
+      const double vax = flow.vx(p.y[i]), vay = flow.vy(p.y[i]);
+      const double vx0 = p.vx[i], vy0 = p.vy[i];
+      vx = (a * vx0 + p.fx[i] + cd * vax) / (a + cd);
+      vy = (a * vy0 + p.fy[i] + cd * vay) / (a + cd);
+      dvisc += cd * (vx * (vx - vax) + vy * (vy - vay));
+      dK += 0.5 * m * ((vx * vx + vy * vy) - (vx0 * vx0 + vy0 * vy0));
+      dInt += 0.5 * a * ((vx - vx0) * (vx - vx0) + (vy - vy0) * (vy - vy0));
+      if (friction) {
+        const double inertia = diskMomentOfInertia(material_.density, R), b = inertia / dt;
+        const double cr = material_.dragScale * rotationalDrag(R), w0 = p.w[i];
+        w = (b * w0 + p.tq[i] + cr * wa) / (b + cr);
+        dvisc += cr * w * (w - wa);
+        dK += 0.5 * inertia * (w * w - w0 * w0);
+        dInt += 0.5 * b * (w - w0) * (w - w0);
+      } else {
+        w = wa;  // no torques at all: the disks turn with the flow, as in the overdamped step
+      }
+    } else if (kind == static_cast<uint8_t>(Kind::TopWall)) {
+      vx = s.walls.topVx, vy = s.walls.topVy;
+    }
+    p.vx[i] = vx;
+    p.vy[i] = vy;
+    p.w[i] = w;
+    p.x[i] += vx * dt;
+    p.y[i] += vy * dt;
+    p.theta[i] += w * dt;
+    const double dx = p.x[i] - nl.x0[i] - affineShift * (nl.y0[i] - flow.origin);
+    const double dy = p.y[i] - nl.y0[i];
+    maxDisp2 = std::max(maxDisp2, dx * dx + dy * dy);
+  }
+  rec.D_visc = dvisc;
+  rec.kineticChange = dK;
+  rec.D_int = dInt;
+  rec.maxDisp2 = maxDisp2;
+  rec.D_coll = dashpotDissipation(s, nl, dashpot_);
+  if (boundary) boundary->advance(s, dt);
+  s.time += dt;
+  ++s.step;
+  return rec;
+}
+
+}  // namespace shearlab
