@@ -12,6 +12,7 @@ add_executable(shearlab_tests
   test_gap_profiles.cc
   test_guards.cc
   test_hard_cases.cc
+  test_inertial.cc
   test_install.cc
   test_neighbors.cc
   test_outputs.cc

@@ -1,6 +1,6 @@
 // Same seed, same result: bit for bit on one thread, and (by construction: rows of the cell
 // list are processed in a fixed order whatever the thread count) also on two. A saved and
-// restored simulation continues exactly as the original.
+// restored simulation continues exactly as the original, overdamped or inertial.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -58,9 +58,21 @@ TEST(Determinism, DifferentSeedsGiveDifferentRuns) {
   EXPECT_NE(stateBytes(a), stateBytes(b));
 }
 
+// The inertial mode: its state (the half-step velocities) is the particles' own. Direct
+// preparation: the sedimentation is the overdamped one, tested above.
+Scene inertialScene() {
+  Scene s = testing::quickScene(200, 0.5, 0.05, 0.4);
+  s.integrator = IntegratorKind::Inertial;
+  s.density = 50;
+  s.restitution = 0.7;
+  return s;
+}
+
 TEST(Determinism, RestoredSimulationContinuesBitIdentically) {
-  for (int shearSteps : {-1, 1000}) {  // during preparation, and during shear
-    Simulation a(scene(), 1);
+  for (int shearSteps : {-1, 1000, 1001}) {  // during preparation, and during shear
+    // 1001: the inertial scene, resumed in the shear.
+    const Scene sc = shearSteps == 1001 ? inertialScene() : scene();
+    Simulation a(sc, 1);
     if (shearSteps < 0) {
       a.advance(500);
       ASSERT_NE(a.phase(), Phase::Shear);
@@ -71,7 +83,7 @@ TEST(Determinism, RestoredSimulationContinuesBitIdentically) {
     }
     const std::vector<char> saved = stateBytes(a);
     BinaryReader in(saved.data(), saved.size());
-    auto b = Simulation::restore(scene(), in, 2);
+    auto b = Simulation::restore(sc, in, 2);
     while (!a.done()) a.advance(1000);
     while (!b->done()) b->advance(1000);
     EXPECT_TRUE(sameSamples(a.samples(), b->samples())) << "shear steps " << shearSteps;
