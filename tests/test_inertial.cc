@@ -154,8 +154,12 @@ TEST(Inertial, SampledBalanceClosesAndLogsInertialNumbers) {
   while (!sim.done()) sim.advance(1000);
   ASSERT_GT(sim.samples().size(), 30u);
   double P = 0, rest = 0;
+  size_t loaded = 0;
   for (const Sample& smp : sim.samples()) {
-    if (smp.preshear) continue;
+    // A sample may see the top wall lose its grains for a while (p = P_ext = 0, I infinite):
+    // a transient of the start, skipped here.
+    if (smp.preshear || !(smp.p > 0)) continue;
+    ++loaded;
     // (P_ext itself may dip below zero in a sample: the disks' kinetic energy can push the top
     // wall back.)
     const double expected = std::abs(smp.D_normal + smp.D_int) / smp.P_ext;
@@ -169,6 +173,7 @@ TEST(Inertial, SampledBalanceClosesAndLogsInertialNumbers) {
     P += smp.P_ext;
     rest += smp.P_ext - smp.D_visc - smp.D_slid - smp.D_roll - smp.D_coll - smp.dEkin_dt;
   }
+  EXPECT_GT(loaded, 25u);
   EXPECT_LT(std::abs(rest) / P, 0.02) << "P " << P << " rest " << rest;
   Simulation overdamped(testing::quickScene(150, 0.5, 0.05, 0.2));
   overdamped.finishPreparation();

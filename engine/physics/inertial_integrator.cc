@@ -9,23 +9,29 @@
 namespace shearlab {
 namespace {
 
-// Adds the dashpot -c_n u_N n (on j; the opposite on i) of every contact to the forces, with
-// u_N from the stored (previous half-step) velocities and this step's normal. Returns nothing:
-// the per-pair forces stay in `dashpot` for the dissipation once the new velocities exist.
+// Adds the dashpot -c_n u_N n (on j; the opposite on i) of every contact between two free
+// disks to the forces, with u_N from the stored (previous half-step) velocities and this
+// step's normal; the per-pair forces stay in `dashpot` for the dissipation once the new
+// velocities exist. Contacts with wall grains stay elastic: the top wall is massless and
+// follows its forces at once (eta_w dy_t/dt = F_y - p L_x), so an explicit dashpot on it feeds
+// its last velocity back with a gain sum c_n / eta_w, far above 1 for heavy disks (rho = 1e4:
+// c_n ~ 600 per contact against eta_w ~ 1000 for the whole wall): the wall's velocity
+// alternates and the dashpots pump energy in (D_coll < 0 was measured).
 void addDashpots(State& s, const NeighborList& nl, double kn, const InertialMaterial& mat,
                  std::vector<double>& dashpot) {
   Particles& p = s.p;
   dashpot.assign(nl.pairs.size(), 0.0);
   if (!(mat.restitution < 1.0)) return;
   const double zeta = dampingRatio(mat.restitution);
-  auto mass = [&](size_t i) { return p.isFree(i) ? diskMass(mat.density, p.R[i]) : 0.0; };
   for (size_t i = 0; i + 1 < nl.start.size(); ++i)
     for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
       const PairState& pk = nl.pairs[k];
       if (!(pk.fn > 0)) continue;
       const size_t j = static_cast<size_t>(pk.partner);
+      if (!p.isFree(i) || !p.isFree(j)) continue;
+      const double mi = diskMass(mat.density, p.R[i]), mj = diskMass(mat.density, p.R[j]);
       const double uN = (p.vx[j] - p.vx[i]) * pk.nx + (p.vy[j] - p.vy[i]) * pk.ny;
-      const double f = -normalDamping(zeta, kn, reducedMass(mass(i), mass(j))) * uN;
+      const double f = -normalDamping(zeta, kn, reducedMass(mi, mj)) * uN;
       dashpot[k] = f;
       p.fx[j] += f * pk.nx, p.fy[j] += f * pk.ny;
       p.fx[i] -= f * pk.nx, p.fy[i] -= f * pk.ny;
@@ -62,6 +68,11 @@ StepRecord InertialExplicit::step(State& s, NeighborList& nl, Boundary* boundary
   Particles& p = s.p;
   const double dt = in.dt, cd = material_.dragScale * translationalDrag(), wa = flow.omega();
   const bool friction = in.law.friction();
+  // The first shear step starts from the affine flow V^a, omega^a rather than from the
+  // prepared packing's rest: heavy disks at rest are rammed by the top wall starting at U at
+  // once (rho = 1e5 at J = 1e-3 overlapped 0.2 D within 0.05 strain). Only the inertial memory
+  // term uses it; the contacts saw the stored velocities, as in the overdamped step.
+  const bool fromAffine = material_.startOnAffineFlow;
   const double sinceBuild = s.time + dt - nl.time0;
   const double affineShift = flow.gammaDot * sinceBuild;
   double dvisc = 0, dK = 0, dInt = 0, maxDisp2 = 0;
@@ -72,7 +83,7 @@ StepRecord InertialExplicit::step(State& s, NeighborList& nl, Boundary* boundary
       const double R = p.R[i];
       const double m = diskMass(material_.density, R), a = m / dt;
       const double vax = flow.vx(p.y[i]), vay = flow.vy(p.y[i]);
-      const double vx0 = p.vx[i], vy0 = p.vy[i];
+      const double vx0 = fromAffine ? vax : p.vx[i], vy0 = fromAffine ? vay : p.vy[i];
       vx = (a * vx0 + p.fx[i] + cd * vax) / (a + cd);
       vy = (a * vy0 + p.fy[i] + cd * vay) / (a + cd);
       dvisc += cd * (vx * (vx - vax) + vy * (vy - vay));
@@ -80,7 +91,7 @@ StepRecord InertialExplicit::step(State& s, NeighborList& nl, Boundary* boundary
       dInt += 0.5 * a * ((vx - vx0) * (vx - vx0) + (vy - vy0) * (vy - vy0));
       if (friction) {
         const double inertia = diskMomentOfInertia(material_.density, R), b = inertia / dt;
-        const double cr = material_.dragScale * rotationalDrag(R), w0 = p.w[i];
+        const double cr = material_.dragScale * rotationalDrag(R), w0 = fromAffine ? wa : p.w[i];
         w = (b * w0 + p.tq[i] + cr * wa) / (b + cr);
         dvisc += cr * w * (w - wa);
         dK += 0.5 * inertia * (w * w - w0 * w0);

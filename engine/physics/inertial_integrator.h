@@ -10,7 +10,8 @@
 //   m (V_{n+1/2} - V_{n-1/2}) / dt = F_n - eta0 c_d (V_{n+1/2} - V^a),
 // which is stable for any m and reduces to the overdamped step exactly as m -> 0 (St -> 0).
 // The dashpot uses V_{n-1/2} (explicit), so e carries an O(dt / t_collision) error.
-// Shear only: preparation always runs the overdamped step (no gravity here).
+// Shear only: preparation always runs the overdamped step (no gravity here); the first shear
+// step takes V_{-1/2} = V^a, omega^a (startOnAffineFlow): the shear starts on the affine flow.
 #pragma once
 #include <vector>
 
@@ -22,6 +23,7 @@ struct InertialMaterial {
   double density = 1.0;      // rho: mass per disk area
   double restitution = 1.0;  // e of a normal collision (dashpot off at 1)
   double dragScale = 1.0;    // tests only: 0 switches the Stokes drag off (energy conservation)
+  bool startOnAffineFlow = false;  // this step's V_{-1/2} is V^a (the first step of the shear)
 };
 
 class InertialExplicit final : public Integrator {

@@ -255,7 +255,7 @@ void Simulation::stepShear() {
   in.pressure = kPressure;
   if (preshear) setTopWallDrag();  // follows H
   if (scene_.inertial()) {
-    inertial_.setMaterial({scene_.density, scene_.restitution});
+    inertial_.setMaterial({scene_.density, scene_.restitution, 1.0, state_.step == 0});
     last_ = inertial_.step(state_, neighbors_, walls_.get(), in);
   } else {
     last_ = integrator_.step(state_, neighbors_, walls_.get(), in);
