@@ -1,6 +1,7 @@
 // Throughput of the engine: particle-steps per second of the overdamped explicit shear step
 // (forces, walls, integration, neighbour rebuilds when due), and what each accuracy knob and
-// module costs. Report medians of repetitions; see docs/benchmarks.md for results.
+// module (friction, the inertial integrator) costs. Report medians of repetitions; see
+// docs/benchmarks.md for results.
 #include <benchmark/benchmark.h>
 
 #include "bench_states.h"
@@ -72,6 +73,34 @@ void BM_FrictionModule(benchmark::State& state) {
 BENCHMARK(BM_FrictionModule)
     ->ArgsProduct({{4000}, {1, 0}})
     ->ArgNames({"N", "friction"})
+    ->UseRealTime()
+    ->Unit(benchmark::kMicrosecond);
+
+// The inertial module priced against the overdamped step on the very same configuration: the
+// frictional sheared state restored into an overdamped scene and into an inertial one (rho =
+// 1000, e = 0.7: dashpots on every contact, an extra pass over the pairs for them and their
+// dissipation). Args: N, inertial (0/1).
+void BM_IntegratorModule(benchmark::State& state) {
+  const int64_t N = state.range(0);
+  auto prepared = shearedState(N, 0.5, 1);
+  Scene scene = prepared->scene();
+  if (state.range(1)) {
+    scene.integrator = IntegratorKind::Inertial;
+    scene.density = 1000;
+    scene.restitution = 0.7;
+  }
+  BinaryWriter saved;
+  prepared->save(saved);
+  BinaryReader in(saved.bytes().data(), saved.bytes().size());
+  auto sim = Simulation::restore(scene, in, 1);
+  const double grains = static_cast<double>(sim->state().p.size());
+  for (auto _ : state) sim->step();
+  state.counters["particle_steps_per_s"] = benchmark::Counter(
+      grains * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_IntegratorModule)
+    ->ArgsProduct({{4000}, {0, 1}})
+    ->ArgNames({"N", "inertial"})
     ->UseRealTime()
     ->Unit(benchmark::kMicrosecond);
 
