@@ -129,7 +129,9 @@ TEST(EngineThread, QuitJoinsPromptlyWhileRunningFlatOut) {
   engine->quit();
   const double ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  EXPECT_LT(ms, 100.0) << "quit joins within 100 ms";
+  // The run has minutes of stepping left; quit must stop between two batches, not wait for the
+  // end. 2 s, not the ~1 ms it takes on an idle machine: shared CI machines deschedule threads.
+  EXPECT_LT(ms, 2000.0) << "quit joins between two batches";
 }
 
 TEST(EngineThread, ReadersAlwaysSeeWholeSnapshots) {

@@ -60,6 +60,14 @@ std::vector<std::string> checkSceneConsistency(const Scene& s) {
         "fields 'boundary' (\"lees_edwards\") and 'preparation' are inconsistent: a "
         "Lees-Edwards box has no floor to sediment onto; use preparation \"direct\"");
   }
+  if (s.inertial() && s.boundary == BoundaryKind::LeesEdwards)
+    fail(
+        "fields 'integrator' (\"inertial\") and 'boundary' (\"lees_edwards\") cannot be combined "
+        "yet: the inertial mode is tested between walls only");
+  if (!s.inertial() && (s.density != Scene{}.density || s.restitution != Scene{}.restitution))
+    fail(
+        "fields 'density' and 'restitution' apply only with integrator \"inertial\" (the "
+        "scene's integrator is \"overdamped_explicit\")");
   return errors;
 }
 
