@@ -21,7 +21,9 @@ for tool in munged slurmctld slurmd sbatch sinfo; do
 done
 stop
 
-# munge: a key, its folders owned by the munge user, the daemon.
+# munge: a key, its folders owned by the munge user, the daemon (after the host name resolves).
+host=$(hostname -s)
+getent hosts "$host" >/dev/null || echo "127.0.0.1 $host" >> /etc/hosts
 mkdir -p /etc/munge /var/lib/munge /var/log/munge /run/munge
 [ -s /etc/munge/munge.key ] || mungekey --create --keyfile=/etc/munge/munge.key
 chown -R munge:munge /etc/munge /var/lib/munge /var/log/munge /run/munge
@@ -32,7 +34,6 @@ runuser -u munge -- /usr/sbin/munged
 for _ in $(seq 50); do munge -n >/dev/null 2>&1 && break; sleep 0.1; done
 munge -n | unmunge >/dev/null
 
-host=$(hostname -s)
 cpus=$(nproc)
 mkdir -p "$conf_dir" "$state/ctld" "$state/d" /var/log/slurm
 cat > "$conf_dir/slurm.conf" <<CONF
@@ -63,8 +64,9 @@ NodeName=$host NodeAddr=127.0.0.1 CPUs=$cpus RealMemory=1000 State=UNKNOWN
 PartitionName=debug Nodes=$host Default=YES MaxTime=INFINITE State=UP
 CONF
 
-/usr/sbin/slurmctld
-/usr/sbin/slurmd
+logs() { tail -n 20 /var/log/slurm/slurmctld.log /var/log/slurm/slurmd.log >&2 || true; }
+/usr/sbin/slurmctld || { echo "tools/slurm-cluster.sh: slurmctld did not start" >&2; logs; exit 1; }
+/usr/sbin/slurmd || { echo "tools/slurm-cluster.sh: slurmd did not start" >&2; logs; exit 1; }
 for _ in $(seq 100); do
   if sinfo -h -o '%T' 2>/dev/null | grep -qx idle; then
     echo "tools/slurm-cluster.sh: one-node cluster up ($host, $cpus CPUs)"
@@ -74,5 +76,5 @@ for _ in $(seq 100); do
 done
 echo "tools/slurm-cluster.sh: the node did not become idle; sinfo says:" >&2
 sinfo >&2 || true
-tail -20 /var/log/slurm/slurmctld.log /var/log/slurm/slurmd.log >&2 || true
+logs
 exit 1
