@@ -12,6 +12,10 @@ stop() {
   pkill -x slurmd 2>/dev/null || true
   pkill -x slurmctld 2>/dev/null || true
   pkill -x munged 2>/dev/null || true
+  if [ "$(findmnt -n -o SOURCE /sys/fs/cgroup 2>/dev/null)" = shearlab-cgroup ]; then
+    sleep 1  # the daemons' exit
+    umount /sys/fs/cgroup/systemd /sys/fs/cgroup 2>/dev/null || true
+  fi
 }
 
 if [ "${1:-}" = stop ]; then stop; exit 0; fi
