@@ -12,8 +12,13 @@ stop() {
   pkill -x slurmd 2>/dev/null || true
   pkill -x slurmctld 2>/dev/null || true
   pkill -x munged 2>/dev/null || true
+  # Wait for them to exit: a controller still saving its state answers sinfo, then vanishes.
+  for _ in $(seq 100); do
+    pgrep -x 'slurmd|slurmctld|munged' >/dev/null 2>&1 || break
+    sleep 0.1
+  done
   if [ "$(findmnt -n -o SOURCE /sys/fs/cgroup 2>/dev/null)" = shearlab-cgroup ]; then
-    sleep 1  # the daemons' exit
+
     umount /sys/fs/cgroup/systemd /sys/fs/cgroup 2>/dev/null || true
   fi
 }
