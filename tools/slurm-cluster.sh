@@ -18,7 +18,6 @@ stop() {
     sleep 0.1
   done
   if [ "$(findmnt -n -o SOURCE /sys/fs/cgroup 2>/dev/null)" = shearlab-cgroup ]; then
-
     umount /sys/fs/cgroup/systemd /sys/fs/cgroup 2>/dev/null || true
   fi
 }
