@@ -254,6 +254,9 @@ static void printEstimateIfLong(const Scene& scene, int threads) {
 }
 
 int RunCommand::execute() {
+  // Before the run folder exists: a stop that comes while the run is set up (a sweep
+  // forwards its SIGTERM to a point that has just started) still ends in a checkpoint.
+  installStopHandlers();
   try {
     if (opt_.resume.empty()) {
       std::string file;
@@ -286,7 +289,6 @@ int RunCommand::execute() {
                  opt_.out.c_str());
     return finish();
   }
-  installStopHandlers();
   progress_ = std::make_unique<Progress>(!opt_.quiet, ::isatty(STDERR_FILENO) != 0);
   Progress* progress = progress_.get();
   run_->onMessage = [progress](const std::string& line) { progress->message(line); };
