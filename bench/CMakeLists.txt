@@ -5,3 +5,6 @@ target_link_libraries(shearlab_bench PRIVATE shearlab_engine benchmark::benchmar
 
 add_executable(shearlab_instructions instruction_count.cc bench_states.cc)
 target_link_libraries(shearlab_instructions PRIVATE shearlab_engine)
+
+add_executable(shearlab_modules module_costs.cc bench_states.cc)
+target_link_libraries(shearlab_modules PRIVATE shearlab_engine)
