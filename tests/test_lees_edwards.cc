@@ -12,6 +12,7 @@
 #include "engine/physics/lees_edwards.h"
 #include "engine/physics/lees_edwards_images.h"
 #include "engine/physics/rng.h"
+#include "pair_sets.h"
 #include "test_support.h"
 
 namespace shearlab {
@@ -37,23 +38,6 @@ State randomBox(size_t n, double Lx, double H, double offset, uint64_t seed) {
     s.p.id[i] = static_cast<int32_t>(i);
   }
   return s;
-}
-
-std::set<std::pair<int32_t, int32_t>> listedIdPairs(const State& s, const NeighborList& nl) {
-  std::set<std::pair<int32_t, int32_t>> out;
-  for (size_t i = 0; i + 1 < nl.start.size(); ++i)
-    for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
-      const int32_t a = s.p.id[i], b = s.p.id[nl.pairs[k].partner];
-      out.insert({std::min(a, b), std::max(a, b)});
-    }
-  return out;
-}
-
-std::set<std::pair<int32_t, int32_t>> bruteIdPairs(const State& s, double skin) {
-  std::set<std::pair<int32_t, int32_t>> out;
-  for (const auto& [i, j] : bruteForcePairs(s, skin, true))
-    out.insert({std::min(s.p.id[i], s.p.id[j]), std::max(s.p.id[i], s.p.id[j])});
-  return out;
 }
 
 // The pair vector the contact kernel uses, through the listed images.
@@ -90,7 +74,8 @@ TEST(LeesEdwards, CellListEqualsBruteForceWithAShiftAndAtItsWrap) {
     }
     const auto got = listedIdPairs(s, nl);
     EXPECT_EQ(got.size(), nl.pairCount()) << "a pair is listed twice";
-    EXPECT_EQ(got, bruteIdPairs(s, 0.3)) << "Lx=" << c.Lx << " H=" << c.H << " off=" << c.offset;
+    EXPECT_EQ(got, bruteIdPairs(s, 0.3, true))
+        << "Lx=" << c.Lx << " H=" << c.H << " off=" << c.offset;
     // The kernel's vector is the nearest image.
     for (size_t i = 0; i + 1 < nl.start.size(); ++i)
       for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
@@ -129,7 +114,8 @@ TEST(LeesEdwards, ListStaysCompleteWhileTheOffsetMoves) {
     }
     if (step % 10 != 9) continue;  // brute force is O(n^2): every tenth step
     const auto listed = listedIdPairs(s, nl);
-    for (const auto& pr : bruteIdPairs(s, 0.0)) ASSERT_TRUE(listed.count(pr)) << "step " << step;
+    for (const auto& pr : bruteIdPairs(s, 0.0, true))
+      ASSERT_TRUE(listed.count(pr)) << "step " << step;
   }
   EXPECT_GT(rebuilds, 3);
 }

@@ -7,6 +7,7 @@
 
 #include "engine/physics/neighbors.h"
 #include "engine/physics/rng.h"
+#include "pair_sets.h"
 
 namespace shearlab {
 namespace {
@@ -29,25 +30,6 @@ State randomState(size_t n, double Lx, double H, uint64_t seed, double rMin, dou
   return s;
 }
 
-std::set<std::pair<int32_t, int32_t>> idPairs(const State& s, const NeighborList& nl) {
-  std::set<std::pair<int32_t, int32_t>> out;
-  for (size_t i = 0; i + 1 < nl.start.size(); ++i)
-    for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
-      const int32_t a = s.p.id[i], b = s.p.id[nl.pairs[k].partner];
-      out.insert({std::min(a, b), std::max(a, b)});
-    }
-  return out;
-}
-
-std::set<std::pair<int32_t, int32_t>> bruteIdPairs(const State& s, double skin) {
-  std::set<std::pair<int32_t, int32_t>> out;
-  for (const auto& [i, j] : bruteForcePairs(s, skin)) {
-    const int32_t a = s.p.id[i], b = s.p.id[j];
-    out.insert({std::min(a, b), std::max(a, b)});
-  }
-  return out;
-}
-
 TEST(NeighborList, EqualsBruteForceOnRandomPeriodicConfigurations) {
   struct Case {
     size_t n;
@@ -63,7 +45,7 @@ TEST(NeighborList, EqualsBruteForceOnRandomPeriodicConfigurations) {
     State s = randomState(c.n, c.Lx, c.H, seed++, c.rMin, c.rMax);
     NeighborList nl;
     nl.rebuild(s, c.skin, true);
-    const auto got = idPairs(s, nl);
+    const auto got = listedIdPairs(s, nl);
     EXPECT_EQ(got.size(), nl.pairCount()) << "a pair is listed twice";
     EXPECT_EQ(got, bruteIdPairs(s, c.skin)) << "n=" << c.n << " Lx=" << c.Lx;
   }

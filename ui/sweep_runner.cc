@@ -218,7 +218,6 @@ SweepOutcome SweepRunner::run() {
         break;
       }
   }
-  out_.pending = total_ - out_.done - out_.failed;
   return out_;
 }
 

@@ -24,7 +24,7 @@ struct SweepRunOptions {
 };
 
 struct SweepOutcome {
-  int done = 0, failed = 0, pending = 0;
+  int done = 0, failed = 0;
   int stopSignal = 0;  // a SIGINT / SIGTERM stopped the sweep (points checkpointed)
 };
 

@@ -3,7 +3,7 @@
 #pragma once
 #include <nlohmann/json.hpp>
 
-#include "../analysis/gap_profiles.h"
+#include "engine/analysis/gap_profiles.h"
 
 namespace shearlab {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "../version.h"
+#include "engine/version.h"
 #include "preset.h"
 
 namespace shearlab {

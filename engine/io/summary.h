@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "../analysis/steady_state.h"
+#include "engine/analysis/steady_state.h"
 #include "engine/scene/scene.h"
 
 namespace shearlab {

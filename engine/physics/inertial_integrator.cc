@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/physics/disk_move.h"
 #include "engine/physics/drag.h"
 #include "engine/physics/inertia.h"
 
@@ -102,15 +103,7 @@ StepRecord InertialExplicit::step(State& s, NeighborList& nl, Boundary* boundary
     } else if (kind == static_cast<uint8_t>(Kind::TopWall)) {
       vx = s.walls.topVx, vy = s.walls.topVy;
     }
-    p.vx[i] = vx;
-    p.vy[i] = vy;
-    p.w[i] = w;
-    p.x[i] += vx * dt;
-    p.y[i] += vy * dt;
-    p.theta[i] += w * dt;
-    const double dx = p.x[i] - nl.x0[i] - affineShift * (nl.y0[i] - flow.origin);
-    const double dy = p.y[i] - nl.y0[i];
-    maxDisp2 = std::max(maxDisp2, dx * dx + dy * dy);
+    maxDisp2 = std::max(maxDisp2, moveDisk(p, i, vx, vy, w, dt, nl, affineShift, flow.origin));
   }
   rec.D_visc = dvisc;
   rec.kineticChange = dK;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <vector>
 
+#include "engine/physics/disk_move.h"
+
 namespace shearlab {
 namespace {
 
@@ -59,15 +61,7 @@ void integrateRow(State& s, const NeighborList& nl, const AffineFlow& flow, doub
     } else {
       vx = 0, vy = 0, w = 0;
     }
-    p.vx[i] = vx;
-    p.vy[i] = vy;
-    p.w[i] = w;
-    p.x[i] += vx * dt;
-    p.y[i] += vy * dt;
-    p.theta[i] += w * dt;
-    const double dx = p.x[i] - nl.x0[i] - affineShift * (nl.y0[i] - flow.origin);
-    const double dy = p.y[i] - nl.y0[i];
-    maxDisp2 = std::max(maxDisp2, dx * dx + dy * dy);
+    maxDisp2 = std::max(maxDisp2, moveDisk(p, i, vx, vy, w, dt, nl, affineShift, flow.origin));
   }
   out.dvisc = dvisc;
   out.maxDisp2 = maxDisp2;

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <sstream>
 
-#include "../io/preset.h"
 #include "engine/io/binary_io.h"
+#include "engine/io/preset.h"
 #include "engine/scene/scene_schema.h"
 
 namespace shearlab {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "../io/preset.h"
-#include "../io/schedule.h"
+#include "engine/io/preset.h"
+#include "engine/io/schedule.h"
 #include "engine/physics/prepare.h"
 #include "engine/physics/simulation.h"
 

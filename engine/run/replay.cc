@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "../io/preset.h"
+#include "engine/io/preset.h"
 
 namespace shearlab {
 namespace {

@@ -3,30 +3,26 @@
 #include <omp.h>
 #include <sys/resource.h>
 
-#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
-#include "../io/preset.h"
-#include "../io/profiles_json.h"
-#include "../io/xyz.h"
-#include "../version.h"
 #include "engine/io/checkpoint.h"
+#include "engine/io/preset.h"
+#include "engine/io/profiles_json.h"
+#include "engine/io/xyz.h"
 #include "engine/physics/prepare.h"
 #include "engine/run/guards.h"
+#include "engine/run/wall_clock.h"
 #include "engine/scene/scene_schema.h"
+#include "engine/version.h"
 
 namespace shearlab {
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-double nowSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 // What this process may allocate: the least of the memory available on the machine, the
 // cgroup's limit (containers, batch systems) and the address-space limit (ulimit -v).

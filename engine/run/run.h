@@ -12,11 +12,11 @@
 #include <stdexcept>
 #include <string>
 
-#include "../analysis/steady_state.h"
-#include "../io/observable_log.h"
-#include "../io/schedule.h"
-#include "../io/summary.h"
-#include "../io/trajectory.h"
+#include "engine/analysis/steady_state.h"
+#include "engine/io/observable_log.h"
+#include "engine/io/schedule.h"
+#include "engine/io/summary.h"
+#include "engine/io/trajectory.h"
 #include "engine/physics/simulation.h"
 #include "engine/run/snapshot.h"
 #include "engine/scene/scene.h"

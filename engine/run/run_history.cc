@@ -4,8 +4,8 @@
 #include <fstream>
 #include <sstream>
 
-#include "../io/preset.h"
 #include "engine/io/binary_io.h"
+#include "engine/io/preset.h"
 #include "engine/scene/scene_schema.h"
 #include "run.h"
 

@@ -4,13 +4,13 @@
 #include <imgui.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 
 #include "backends/imgui_impl_glfw.h"
 #include "backends/imgui_impl_opengl3.h"
+#include "engine/run/wall_clock.h"
 #include "render/color_mode_registry.h"
 #include "render/fonts.h"
 #include "render/gl_api.h"
@@ -22,10 +22,6 @@ namespace shearlab {
 namespace {
 
 namespace fs = std::filesystem;
-
-double nowSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 // Holds the process-wide ImGui lock with the workbench's context current.
 class GuiScope {
