@@ -102,5 +102,27 @@ TEST(Determinism, CorruptStateIsRefusedNotTrusted) {
   }
 }
 
+// A state written by another version of the format is refused with both formats named, so a
+// user knows which shearlab can continue it.
+TEST(Determinism, StateOfAnotherFormatIsRefusedNamingBothFormats) {
+  Simulation a(scene(), 1);
+  a.advance(10);
+  std::vector<char> saved = stateBytes(a);
+  uint32_t current = 0;
+  std::memcpy(&current, saved.data(), sizeof current);
+  const uint32_t older = current - 1;
+  std::memcpy(saved.data(), &older, sizeof older);
+  BinaryReader in(saved.data(), saved.size());
+  try {
+    Simulation::restore(scene(), in, 1);
+    ADD_FAILURE() << "a state of format " << older << " was accepted";
+  } catch (const CheckpointError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("format " + std::to_string(older) + " (an older shearlab)"), std::string::npos)
+        << m;
+    EXPECT_NE(m.find("reads format " + std::to_string(current)), std::string::npos) << m;
+  }
+}
+
 }  // namespace
 }  // namespace shearlab

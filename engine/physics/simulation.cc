@@ -511,7 +511,11 @@ void Simulation::save(BinaryWriter& o) const {
 }
 
 void Simulation::load(BinaryReader& in) {
-  if (in.read<uint32_t>() != kStateFormat) throw CheckpointError("unknown checkpoint state format");
+  if (const uint32_t format = in.read<uint32_t>(); format != kStateFormat)
+    throw CheckpointError("checkpoint state format " + std::to_string(format) +
+                          (format < kStateFormat ? " (an older shearlab)" : " (a newer shearlab)") +
+                          ": this shearlab reads format " + std::to_string(kStateFormat) +
+                          "; continue that run with the shearlab that wrote it, or start it again");
   const uint8_t phase = in.read<uint8_t>();
   if (phase > static_cast<uint8_t>(Phase::Done)) throw CheckpointError("corrupt checkpoint phase");
   phase_ = static_cast<Phase>(phase);
