@@ -27,6 +27,7 @@ add_executable(shearlab_tests
   test_schedule.cc
   test_estimate.cc
   test_stability.cc
+  test_time_step.cc
   test_startup.cc
   test_steady_state.cc
   test_sweep.cc

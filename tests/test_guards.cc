@@ -291,7 +291,7 @@ TEST(Guards, BinaryStopsAFailingRunWithExitCode3AndNamesTheLastCheckpoint) {
 TEST(Guards, BinaryStopsAnUnstableTimeStepWithExitCode3) {
   const std::string dir = cli::scratchDir("guard_dt");
   const std::string preset = dir + "/chatter.json";
-  cli::writeFile(preset, R"({"N": 150, "mu_p": 0.5, "J": 0.05, "strain": 1, "dt_factor": 0.8,
+  cli::writeFile(preset, R"({"N": 150, "mu_p": 0.5, "J": 0.05, "strain": 1, "dt_factor": 0.8, "max_affine_step": 100,
     "preparation": "direct", "initial_phi": 0.78, "seed": 3, "sample_every": 0.01,
     "transient_block": 0.1, "error_block": 0.05, "bulk_margin": 1.5})");
   const cli::Result r = cli::run({"run", preset, "--out", dir + "/out", "--threads", "1"});

@@ -84,6 +84,7 @@ TEST(HardCases, FluidLikeJ1KeepsEveryContactUnderLargeMotion) {
   Scene sc = testing::quickScene(150, 0.5, 1.0, 10.0);
   sc.initial_phi = 0.5;
   sc.Delta = 1e-4;
+  sc.max_affine_step = 10;  // lifts the large-J cap on the step (0.5 Delta by default)
   Simulation sim(sc);
   sim.finishPreparation();
   const int64_t builds = sim.neighbors().builds;
@@ -114,6 +115,9 @@ TEST(HardCases, FluidLikeJ1FromADenseStartStopsWithAPhysicalDiagnosis) {
 Simulation stiffScene(double mu) {
   Scene sc = testing::quickScene(150, mu, 0.05, 100.0);
   sc.Delta = 1e-5;
+  // dt_factor is pushed past the stability edge below: at J = 0.05 the large-J cap on the
+  // affine step would bind from dt_factor ~0.25 on and hide the edge, so it is lifted.
+  sc.max_affine_step = 100;
   sc.sample_every = 0.002;  // ~500 steps per sample at the default step
   sc.transient_block = sc.error_block = 0.01;
   Simulation sim(sc);
@@ -163,9 +167,12 @@ TEST(HardCases, VeryStiffContactsAboveTheEdgeTripTheGuard) {
   const bool stabilityGuard = r.guard->find("explicit time step is unstable") != std::string::npos;
   const bool escapeGuard = r.guard->find("escaped through a wall") != std::string::npos;
   EXPECT_TRUE(overlapGuard || stabilityGuard || escapeGuard) << *r.guard;
-  if (overlapGuard)
+  if (overlapGuard) {
     EXPECT_NE(r.guard->find("The explicit step is unstable"), std::string::npos) << *r.guard;
-  if (!escapeGuard) EXPECT_NE(r.guard->find("lower dt_factor"), std::string::npos) << *r.guard;
+  }
+  if (!escapeGuard) {
+    EXPECT_NE(r.guard->find("lower dt_factor"), std::string::npos) << *r.guard;
+  }
 }
 
 // Displacement of every free disk over one step, by id, through rebuilds that reorder and

@@ -133,7 +133,7 @@ void Simulation::step() {
 void Simulation::stepPreparation() {
   if (neighbors_.stale(maxDisp2_, 0.0, state_.time)) rebuildNeighbors();
   StepInputs in;
-  in.dt = scene_.dt();
+  in.dt = scene_.contactDt();
   in.law = law_;
   in.sedimentation = phase_ == Phase::Sediment ? &sedimentation_ : nullptr;
   in.maxDisplacement = scene_.prep_max_displacement;

@@ -64,7 +64,7 @@ class Simulation {
   // Contact power of the last step (from the stored contacts and velocities).
   ContactPower lastStepContactPower() const { return storedContactPower(state_, neighbors_, law_); }
   double strain() const { return state_.strain; }
-  double dt() const { return scene_.dt(); }
+  double dt() const { return shearing() ? scene_.dt() : scene_.contactDt(); }
   int64_t shearSteps() const { return endStep_; }  // the shear ends after this step
   int64_t prepSteps() const { return prepSteps_; }
   double shearProgress() const;

@@ -5,6 +5,11 @@
 
 namespace shearlab {
 
+double Scene::dt() const {
+  const double affineCap = max_affine_step * Delta / gammaDot();
+  return gammaDot() > 0 ? std::min(contactDt(), affineCap) : contactDt();
+}
+
 int64_t Scene::stepsPerStrain() const {
   return std::max<int64_t>(1, std::llround(1.0 / (gammaDot() * dt())));
 }

@@ -33,6 +33,9 @@ struct Scene {
   double Delta = 1e-3;  // p / k_n
   double strain = 10.0;
   double dt_factor = 0.1;  // dt = dt_factor * eta0 c_d / k_n
+  // At large J the contact step would shear neighbours past each other by more than the overlap
+  // scale: the shear step is capped so that gamma_dot dt <= max_affine_step * Delta.
+  double max_affine_step = 0.5;
 
   // Geometry
   double aspect = 1.0;  // L_x / H for the auto box
@@ -78,7 +81,10 @@ struct Scene {
   double kn() const { return kPressure / Delta; }
   double kt() const { return 0.5 * kn(); }
   double gammaDot() const { return J * kPressure / kViscosity; }
-  double dt() const { return dt_factor * kViscosity * kDragCoefficient / kn(); }
+  // The explicit step in units of the contact time (preparation, the stability guard's scale).
+  double contactDt() const { return dt_factor * kViscosity * kDragCoefficient / kn(); }
+  // The shear step: the contact step, or less where the affine cap binds (J > ~0.13 by default).
+  double dt() const;
   bool friction() const { return mu_p > 0.0; }
   bool inertial() const { return integrator == IntegratorKind::Inertial; }
   int64_t stepsPerStrain() const;

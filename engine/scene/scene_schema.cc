@@ -113,6 +113,12 @@ std::vector<FieldSpec> makeFields() {
       live(number("dt_factor", &Scene::dt_factor, "-",
                   "Time step in units of the contact time: dt = dt_factor eta0 c_d / k_n.", 0, 1.0,
                   true)),
+      // Hashed only when set: every scene below J ~ 0.13 keeps its step and its hash.
+      hashedWhenSet(live(number(
+          "max_affine_step", &Scene::max_affine_step, "Delta D",
+          "Cap on the shear step: the affine displacement per step between neighbours one D "
+          "apart, gamma_dot dt D, stays below this many overlap scales Delta D (binds at large J).",
+          0, 100, true))),
       number("aspect", &Scene::aspect, "-", "Box shape L_x / H when Lx is 0.", 0.05, 20),
       number("Lx", &Scene::Lx, "D", "Periodic box width; 0 means from N and aspect.", 0, 1e6),
       choice("size_distribution", &Scene::size_distribution, {"uniform", "bidisperse"},
