@@ -11,8 +11,7 @@ export SHEARLAB_BENCH_CACHE=${SHEARLAB_BENCH_CACHE:-/tmp/shearlab-bench-cache}
 mkdir -p "$SHEARLAB_BENCH_CACHE"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-"$bin" base 1 > /dev/null  # prepares and caches the states outside the counts
-"$bin" lees_edwards 1 > /dev/null
+"$bin" base 1 > /dev/null  # prepares and caches the walls' state (the bulk one is prepared each time, outside the counts)
 for m in base frictionless lees_edwards inertial samples rigidity; do
   valgrind --tool=callgrind --callgrind-out-file="$work/$m.out" \
     --toggle-collect='*measuredRun*' "$bin" "$m" "$steps" > "$work/$m.txt" 2> "$work/$m.err"

@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "engine/io/preset.h"
+#include "engine/scene/scene_schema.h"
 #include "test_support.h"
 
 namespace shearlab {
@@ -39,6 +41,9 @@ TEST(TimeStep, PreparationKeepsTheContactStepAndShearTakesTheCappedOne) {
   Simulation sim(sc);
   ASSERT_FALSE(sim.shearing());
   EXPECT_DOUBLE_EQ(sim.dt(), sc.contactDt());
+  const double t0 = sim.state().time;
+  sim.step();
+  EXPECT_NEAR(sim.state().time - t0, sc.contactDt(), 1e-15) << "a preparation step";
   sim.finishPreparation();
   ASSERT_TRUE(sim.shearing());
   EXPECT_DOUBLE_EQ(sim.dt(), sc.dt());
@@ -47,6 +52,27 @@ TEST(TimeStep, PreparationKeepsTheContactStepAndShearTakesTheCappedOne) {
   const double strain0 = sim.state().strain;
   sim.step();
   EXPECT_NEAR(sim.state().strain - strain0, sc.max_affine_step * sc.Delta, 1e-15);
+}
+
+// A scene whose step the cap changed gets a hash of its own (a run made before the cap is not
+// resumed with another step); below the crossover the default leaves the hash alone.
+TEST(TimeStep, TheCapCountsInTheSceneHashWhereItBinds) {
+  const FieldSpec* cap = findField("max_affine_step");
+  ASSERT_NE(cap, nullptr);
+  ASSERT_TRUE(cap->alsoHashedWhen);
+  Scene slow = testing::quickScene(150, 0.5, 0.05, 1.0), fast = slow;
+  fast.J = 1.0;
+  EXPECT_FALSE(cap->alsoHashedWhen(slow));
+  EXPECT_TRUE(cap->alsoHashedWhen(fast));
+  // Below the crossover a lifted cap changes nothing but is a setting, so it is hashed.
+  Scene lifted = slow;
+  lifted.max_affine_step = 100;
+  EXPECT_DOUBLE_EQ(lifted.dt(), slow.dt());
+  EXPECT_NE(sceneHash(lifted), sceneHash(slow));
+  // Above it, the default and a lifted cap are different steps and different hashes.
+  Scene fastLifted = fast;
+  fastLifted.max_affine_step = 100;
+  EXPECT_NE(sceneHash(fastLifted), sceneHash(fast));
 }
 
 TEST(TimeStep, ALiveEditAcrossTheCapKeepsSamplesAtTheirStrains) {

@@ -33,6 +33,10 @@ def value(summary, key):
     return v["mean"], (math.nan if err is None else err)
 
 
+def ratio(a, b):
+    return a / b if b else math.nan
+
+
 def load(runs_dir):
     rows = []
     for path in glob.glob(os.path.join(runs_dir, "rho_*", "summary.json")):
@@ -42,7 +46,7 @@ def load(runs_dir):
                                       "Dt_cont", "Dt_coll")}
         r["rho"] = rho
         r["steady"] = bool(s["steady_state"].get("reached"))
-        r["mu_p"] = s["parameters"]["mu_p"]
+        r["mu_p"] = s.get("parameters", {}).get("mu_p", math.nan)
         rows.append(r)
     rows.sort(key=lambda r: r["rho"])
     return rows
@@ -55,9 +59,14 @@ def main(argv):
     rows = load(runs_dir)
     if not rows:
         sys.exit(f"inertial_figure: no rho_*/summary.json in {runs_dir}")
-    od = json.load(open(os.path.join(argv[3], "summary.json"))) if len(argv) == 4 else None
+    od = None
+    if len(argv) == 4:
+        path = os.path.join(argv[3], "summary.json")
+        if not os.path.exists(path):
+            sys.exit(f"inertial_figure: no overdamped summary {path}")
+        od = json.load(open(path))
 
-    x = np.array([r["I"][0] / (C_D * r["J"][0]) for r in rows])
+    x = np.array([ratio(r["I"][0], C_D * r["J"][0]) for r in rows])
     steady = np.array([r["steady"] for r in rows])
     fig, axes = plt.subplots(1, 3, figsize=(15, 4.6))
 
@@ -65,9 +74,11 @@ def main(argv):
     for key, label, colour in (("Dt_visc", r"$\tilde D_{visc}$", "tab:blue"),
                                ("Dt_cont", r"$\tilde D_{cont}$", "tab:orange"),
                                ("Dt_coll", r"$\tilde D_{coll}$", "tab:red")):
-        m = np.array([r[key][0] / r["mu"][0] for r in rows])
-        e = np.array([m_ * math.hypot(r[key][1] / r[key][0] if r[key][0] else 0,
-                                      r["mu"][1] / r["mu"][0]) for m_, r in zip(m, rows)])
+        m = np.array([ratio(r[key][0], r["mu"][0]) for r in rows])
+        # Relative errors add in quadrature; a share can be negative (D_visc far from affine).
+        e = np.array([abs(m_) * math.hypot(ratio(r[key][1], r[key][0]), ratio(r["mu"][1], r["mu"][0]))
+                      for m_, r in zip(m, rows)])
+        e = np.nan_to_num(e)
         ax.errorbar(x, m, yerr=e, marker="o", color=colour, label=label + r" / $\mu$", capsize=3)
     ax.axvline(1.0, color="grey", ls=":", lw=1)
     ax.set_xscale("log")
@@ -99,13 +110,13 @@ def main(argv):
     ax.legend(loc="center left", fontsize=9)
 
     ax = axes[2]
-    ratio = []
+    ratios = []
     for r in rows:
         est = (C_D * r["J"][0] + r["I"][0]) * r["L"][0] ** 2 + 2 * r["mu_p"] * r["chi"][0] * r["L_T"][0]
-        ratio.append(est / r["mu"][0])
-    ax.plot(x, ratio, marker="o", color="k")
+        ratios.append(ratio(est, r["mu"][0]))
+    ax.plot(x, ratios, marker="o", color="k")
     ax.set_xscale("log")
-    ax.set_ylim(0, max(2.5, max(ratio) * 1.1))
+    ax.set_ylim(0, max(2.5, np.nanmax(ratios) * 1.1 if np.isfinite(ratios).any() else 2.5))
     ax.axhline(1.0, color="grey", ls=":", lw=1)
     ax.set_xlabel(r"$I / (C_d J)$")
     ax.set_ylabel(r"$[(C_d J + I) L^2 + 2 \mu_p \chi L_T] / \mu$")

@@ -237,7 +237,9 @@ std::string sceneHash(const Scene& s) {
   for (const auto& f : sceneFields()) {
     if (!f.affectsResults) continue;
     // Fields added after runs were made count only when set: old runs keep their hashes.
-    if (f.hashedWhenSet && f.valueText(s) == f.defaultText()) continue;
+    if (f.hashedWhenSet && f.valueText(s) == f.defaultText() &&
+        !(f.alsoHashedWhen && f.alsoHashedWhen(s)))
+      continue;
     if (f.type == FieldType::Integer || f.type == FieldType::Number || f.type == FieldType::Boolean)
       j[f.name] = f.getNumber(s);
     else

@@ -260,6 +260,9 @@ std::optional<std::string> checkStability(const Simulation& sim) {
   const StabilityEstimate st = explicitStability(sim);
   if (!(st.dtLambda > 2)) return std::nullopt;
   const Scene& sc = sim.scene();
+  // Where the large-J cap binds, the step is smaller than dt_factor says: advise from the
+  // dt_factor the step actually has.
+  const double stepFactor = sc.dt_factor * sim.dt() / sc.contactDt();
   std::ostringstream m;
   m.precision(3);
   m << "the explicit time step is unstable: dt lambda_max = " << st.dtLambda
@@ -267,10 +270,10 @@ std::optional<std::string> checkStability(const Simulation& sim) {
   if (st.wallShare > 0.5) {
     m << ", here mostly the top wall's height)" << where(sim) << "; raise wall_drag above "
       << sc.wall_drag * st.dtLambda / 1.6 << " or lower dt_factor below "
-      << sc.dt_factor * 1.6 / st.dtLambda;
+      << stepFactor * 1.6 / st.dtLambda;
   } else {
     m << ")" << where(sim) << "; the contacts chatter and every observable is wrong: lower "
-      << "dt_factor below " << sc.dt_factor * 1.6 / st.dtLambda << " (now " << sc.dt_factor << ")";
+      << "dt_factor below " << stepFactor * 1.6 / st.dtLambda << " (now " << sc.dt_factor << ")";
   }
   return m.str();
 }

@@ -6,8 +6,8 @@
 namespace shearlab {
 
 double Scene::dt() const {
-  const double affineCap = max_affine_step * Delta / gammaDot();
-  return gammaDot() > 0 ? std::min(contactDt(), affineCap) : contactDt();
+  const double gd = gammaDot();
+  return gd > 0 ? std::min(contactDt(), max_affine_step * Delta / gd) : contactDt();
 }
 
 int64_t Scene::stepsPerStrain() const {

@@ -81,7 +81,7 @@ struct Scene {
   double kn() const { return kPressure / Delta; }
   double kt() const { return 0.5 * kn(); }
   double gammaDot() const { return J * kPressure / kViscosity; }
-  // The explicit step in units of the contact time (preparation, the stability guard's scale).
+  // The explicit step set by the contact time (preparation; the shear step below the cap).
   double contactDt() const { return dt_factor * kViscosity * kDragCoefficient / kn(); }
   // The shear step: the contact step, or less where the affine cap binds (J > ~0.13 by default).
   double dt() const;

@@ -80,6 +80,11 @@ FieldSpec hashedWhenSet(FieldSpec f) {
   return f;
 }
 
+FieldSpec affineCap(FieldSpec f) {
+  f.alsoHashedWhen = [](const Scene& s) { return s.dt() < s.contactDt(); };
+  return f;
+}
+
 FieldSpec live(FieldSpec f) {
   f.editable = true;
   return f;
@@ -113,12 +118,13 @@ std::vector<FieldSpec> makeFields() {
       live(number("dt_factor", &Scene::dt_factor, "-",
                   "Time step in units of the contact time: dt = dt_factor eta0 c_d / k_n.", 0, 1.0,
                   true)),
-      // Hashed only when set: every scene below J ~ 0.13 keeps its step and its hash.
-      hashedWhenSet(live(number(
+      // Hashed when set or where the cap binds: a scene whose step it changed gets a new hash,
+      // so a run made before the cap is not resumed with another step; the others keep theirs.
+      affineCap(hashedWhenSet(live(number(
           "max_affine_step", &Scene::max_affine_step, "Delta D",
           "Cap on the shear step: the affine displacement per step between neighbours one D "
           "apart, gamma_dot dt D, stays below this many overlap scales Delta D (binds at large J).",
-          0, 100, true))),
+          0, 100, true)))),
       number("aspect", &Scene::aspect, "-", "Box shape L_x / H when Lx is 0.", 0.05, 20),
       number("Lx", &Scene::Lx, "D", "Periodic box width; 0 means from N and aspect.", 0, 1e6),
       choice("size_distribution", &Scene::size_distribution, {"uniform", "bidisperse"},

@@ -21,7 +21,10 @@ struct FieldSpec {
   std::vector<std::string> choices;  // Choice
   bool affectsResults = true;        // part of the scene hash
   bool hashedWhenSet = false;        // ... only when not at its default (a field added later)
-  bool editable = false;             // may change while the run steps (not the particles or box)
+  // With hashedWhenSet: hashed at its default too where this holds (where the field changes
+  // what a scene of the older code did).
+  std::function<bool(const Scene&)> alsoHashedWhen;
+  bool editable = false;  // may change while the run steps (not the particles or box)
   std::function<double(const Scene&)> getNumber;  // Boolean: 0 or 1
   std::function<void(Scene&, double)> setNumber;
   std::function<std::string(const Scene&)> getText;
