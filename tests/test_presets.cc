@@ -132,6 +132,24 @@ TEST(Presets, OverridesAreValidatedLikeTheFile) {
   EXPECT_THROW(applyOverride(s, "muu=1"), PresetError);
 }
 
+// Fields that only make sense together are checked together, in whatever order they come
+// (a sweep point's fields come sorted: density before integrator).
+TEST(Presets, OverridesTogetherAreCheckedTogether) {
+  Scene s = loadPreset(kSource + "/presets/demo.json");
+  EXPECT_THROW(applyOverride(s, "density=10"), PresetError) << "density alone, overdamped";
+  applyOverrides(s, {"density=10", "integrator=inertial"});
+  EXPECT_EQ(s.integrator, IntegratorKind::Inertial);
+  EXPECT_EQ(s.density, 10);
+  applyOverrides(s, {"mu_p=0.2", "mu_p=0.4"});
+  EXPECT_EQ(s.mu_p, 0.4) << "the later assignment wins";
+  try {
+    applyOverrides(s, {"N=500", "J=-1"});
+    ADD_FAILURE() << "J = -1 was accepted";
+  } catch (const PresetError& e) {
+    EXPECT_NE(std::string(e.what()).find("'J'"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Presets, HashFollowsPhysicsNotDescriptions) {
   Scene a = loadPreset(kSource + "/presets/demo.json");
   Scene b = a;

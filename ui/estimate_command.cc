@@ -35,7 +35,7 @@ int estimateCommand(const std::vector<std::string>& args) {
     Scene scene;
     try {
       scene = loadPreset(resolvePreset(preset));
-      for (const auto& s : sets) applyOverride(scene, s);
+      applyOverrides(scene, sets);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "shearlab estimate: %s\n", e.what());
       return int(kExitBadInput);

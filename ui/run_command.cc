@@ -268,7 +268,7 @@ int RunCommand::execute() {
       if (isSweepFile(file))
         throw BadInput(file + " is a sweep (many runs): run it with shearlab sweep " + file);
       Scene scene = loadPreset(file);
-      for (const auto& s : opt_.sets) applyOverride(scene, s);
+      applyOverrides(scene, opt_.sets);
       RunStart start;
       start.folder = opt_.out;
       start.force = opt_.force;

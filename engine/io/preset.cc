@@ -196,24 +196,33 @@ Scene loadPreset(const std::string& path) {
   return sceneFromJson(j, path, base);
 }
 
-void applyOverride(Scene& s, const std::string& assignment) {
-  const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw PresetError("--set " + assignment + ": expected key=value");
-  const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
-  json v;
-  try {
-    v = json::parse(text);
-  } catch (const json::parse_error&) {
-    v = text;  // a bare word: a string
-  } catch (const json::exception&) {
-    throw PresetError("--set " + assignment + ": not a usable number");
-  }
+void applyOverrides(Scene& s, const std::vector<std::string>& assignments) {
+  if (assignments.empty()) return;
   json j = json::object();
-  j[key] = v;
+  std::string origin;
+  for (const std::string& assignment : assignments) {
+    const auto eq = assignment.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw PresetError("--set " + assignment + ": expected key=value");
+    const std::string key = assignment.substr(0, eq), text = assignment.substr(eq + 1);
+    json v;
+    try {
+      v = json::parse(text);
+    } catch (const json::parse_error&) {
+      v = text;  // a bare word: a string
+    } catch (const json::exception&) {
+      throw PresetError("--set " + assignment + ": not a usable number");
+    }
+    j[key] = v;  // a later assignment of the same field wins
+    origin += (origin.empty() ? "--set " : " --set ") + assignment;
+  }
   const std::string name = s.name;
-  s = sceneFromJson(j, "--set " + assignment, s);
+  s = sceneFromJson(j, origin, s);
   s.name = name;
+}
+
+void applyOverride(Scene& s, const std::string& assignment) {
+  applyOverrides(s, {assignment});
 }
 
 json sceneToJson(const Scene& s) {

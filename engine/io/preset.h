@@ -20,6 +20,9 @@ Scene loadPreset(const std::string& path);
 Scene sceneFromJson(const nlohmann::json& j, const std::string& origin, Scene base = Scene{});
 // Applies "key=value" (value as JSON; a bare word is taken as a string) with the same checks.
 void applyOverride(Scene& scene, const std::string& assignment);
+// Several at once, checked together: fields that only make sense together (integrator and
+// density) can be set in any order. A later assignment of the same field wins.
+void applyOverrides(Scene& scene, const std::vector<std::string>& assignments);
 
 // Every field, resolved, in schema order (plus "name").
 nlohmann::json sceneToJson(const Scene& scene);

@@ -193,11 +193,13 @@ SweepPlan loadSweep(const std::string& file,
     p.fields = common;
     p.fields.insert(p.fields.end(), r.begin(), r.end());
     p.scene = base;
-    for (const auto& [k, v] : p.fields) try {
-        applyOverride(p.scene, k + "=" + v.dump());
-      } catch (const std::exception& e) {
-        fail(file, "point " + p.name + ": " + e.what());
-      }
+    std::vector<std::string> assignments;
+    for (const auto& [k, v] : p.fields) assignments.push_back(k + "=" + v.dump());
+    try {
+      applyOverrides(p.scene, assignments);
+    } catch (const std::exception& e) {
+      fail(file, "point " + p.name + ": " + e.what());
+    }
     const std::string key = plan.warmStart ? chainKey(r) : p.name;
     auto [it, fresh] = chainOf.emplace(key, static_cast<int>(plan.chains.size()));
     if (fresh) plan.chains.emplace_back();

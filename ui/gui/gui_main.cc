@@ -63,7 +63,7 @@ std::unique_ptr<Run> openRun(GuiOptions& o) {
   Scene scene;
   try {
     scene = loadPreset(resolvePreset(o.source));  // a file, or a name as in shearlab run
-    for (const std::string& assignment : o.sets) applyOverride(scene, assignment);
+    applyOverrides(scene, o.sets);
   } catch (const std::exception& e) {
     throw RunInputError(e.what());
   }
