@@ -80,6 +80,23 @@ TEST(EngineThread, StepNWhilePausedAdvancesExactlyNSteps) {
   EXPECT_TRUE(whole(*snap));
 }
 
+// Batches smaller than a step command (a slow machine sizes them down to one step) must still
+// add up to exactly the steps asked for (the state's step counter also counts preparation steps).
+TEST(EngineThread, StepNIsExactWhateverTheBatchSize) {
+  EngineOptions one;
+  one.maxBatch = 2;
+  EngineThread engine(tinyRun("stepN_batches"), /*startPaused=*/true, one);
+  engine.waitIdle();
+  engine.send(command(EngineCommand::Kind::Step, 5));
+  engine.waitIdle();
+  EXPECT_EQ(engine.status().prepSteps, 5);
+  engine.send(command(EngineCommand::Kind::Step, 5));
+  engine.send(command(EngineCommand::Kind::Step, 3));
+  engine.waitIdle();
+  EXPECT_EQ(engine.status().prepSteps, 13);
+  EXPECT_EQ(engine.status().pendingSteps, 0);
+}
+
 TEST(EngineThread, ExactStepCountsInTheShear) {
   auto run = tinyRun("shear_steps", 50.0);  // long enough not to end while we count
   EngineThread engine(std::move(run), true);

@@ -14,8 +14,13 @@ namespace shearlab {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-constexpr int64_t kMaxBatch = 4096;
 namespace fs = std::filesystem;
+
+// Steps taken so far, preparation and shear together. The state's own step counter is no
+// measure: it counts preparation steps too and restarts at 0 when the shear starts.
+int64_t stepsTaken(const Simulation& sim) {
+  return sim.prepSteps() + (sim.shearing() ? sim.state().step : 0);
+}
 
 std::string trimmed(const std::string& s) {
   const size_t a = s.find_first_not_of(" \t\r"), b = s.find_last_not_of(" \t\r");
@@ -399,10 +404,11 @@ void EngineThread::loop() {
     // Exactly the steps asked for while paused; batches of `batch_` while running.
     const bool paused = paused_ && pendingSteps_ == 0;
     if (paused) continue;
+    autoBatch_ = std::min(autoBatch_, std::max<int64_t>(1, options_.maxBatch));
     const int64_t n = paused_      ? std::min(pendingSteps_, autoBatch_)
                       : batch_ > 0 ? batch_
                                    : autoBatch_;
-    const int64_t before = run_->simulation().state().step + run_->simulation().prepSteps();
+    const int64_t before = stepsTaken(run_->simulation());
     const auto batchStart = Clock::now();
     const RunEvents events = run_->advance(n);
     // Batches of about a quarter of the snapshot interval: commands wait at most that long,
@@ -416,9 +422,10 @@ void EngineThread::loop() {
       }
       const double perStep = took / double(n);
       const double want = std::max(1e-3, interval / 4) / perStep;
-      autoBatch_ = std::clamp<int64_t>(std::llround(want), 1, kMaxBatch);
+      autoBatch_ =
+          std::clamp<int64_t>(std::llround(want), 1, std::max<int64_t>(1, options_.maxBatch));
     }
-    const int64_t done = run_->simulation().state().step + run_->simulation().prepSteps() - before;
+    const int64_t done = stepsTaken(run_->simulation()) - before;
     pendingSteps_ -= std::min(pendingSteps_, done > 0 ? done : n);  // stepping counts them off
     {
       const Simulation& sim = run_->simulation();

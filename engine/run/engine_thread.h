@@ -54,6 +54,7 @@ struct EngineOptions {
   double dumpEvery = 0;      // their trajectory spacing (RunStart::dumpEvery)
   int keepRewind = 10;       // rewind points kept in memory
   double rewindEvery = 0.5;  // strain between them
+  int64_t maxBatch = 4096;   // most steps per batch (batches are sized by time below it)
 };
 
 struct EngineStatus {
