@@ -9,6 +9,7 @@
 #include "engine/physics/inertia.h"
 #include "engine/physics/inertial_integrator.h"
 #include "engine/physics/rng.h"
+#include "preset_errors.h"
 #include "test_support.h"
 
 namespace shearlab {
@@ -206,29 +207,20 @@ TEST(Inertial, TinyStokesNumberFollowsTheOverdampedTrajectory) {
         << "sample " << k;
 }
 
-std::string errorOf(const std::string& text) {
-  try {
-    sceneFromJson(nlohmann::json::parse(text), "test.json");
-  } catch (const PresetError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 TEST(Inertial, BadDensityOrRestitutionNamesTheFieldAndRange) {
-  std::string m = errorOf(R"({"integrator": "inertial", "restitution": 1.5})");
+  std::string m = presetErrorOf(R"({"integrator": "inertial", "restitution": 1.5})");
   EXPECT_NE(m.find("field 'restitution' must be a number in (0, 1], got 1.5"), std::string::npos)
       << m;
-  m = errorOf(R"({"integrator": "inertial", "restitution": 0})");
+  m = presetErrorOf(R"({"integrator": "inertial", "restitution": 0})");
   EXPECT_NE(m.find("field 'restitution' must be a number in (0, 1]"), std::string::npos) << m;
-  m = errorOf(R"({"integrator": "inertial", "density": -2})");
+  m = presetErrorOf(R"({"integrator": "inertial", "density": -2})");
   EXPECT_NE(m.find("field 'density' must be a number in (0, 1000000000], got -2"),
             std::string::npos)
       << m;
-  m = errorOf(R"({"density": 100})");
+  m = presetErrorOf(R"({"density": 100})");
   EXPECT_NE(m.find("'density'"), std::string::npos) << m;
   EXPECT_NE(m.find("only with integrator \"inertial\""), std::string::npos) << m;
-  EXPECT_EQ(errorOf(R"({"integrator": "inertial", "density": 100, "restitution": 0.9})"), "");
+  EXPECT_EQ(presetErrorOf(R"({"integrator": "inertial", "density": 100, "restitution": 0.9})"), "");
 }
 
 TEST(Inertial, NewFieldsLeaveOverdampedHashesAlone) {

@@ -10,6 +10,7 @@
 #include "engine/physics/simulation.h"
 #include "engine/run/sweep_plan.h"
 #include "engine/scene/scene_schema.h"
+#include "preset_errors.h"
 #include "ui/schema_command.h"
 
 namespace shearlab {
@@ -17,15 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 const std::string kSource = SHEARLAB_SOURCE_DIR;
-
-std::string errorOf(const std::string& text) {
-  try {
-    sceneFromJson(nlohmann::json::parse(text), "test.json");
-  } catch (const PresetError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 std::string fileError(const std::string& content) {
   const std::string path = (fs::temp_directory_path() / "shearlab_preset_test.json").string();
@@ -56,58 +48,60 @@ TEST(Presets, ShippedPresetsAreValidAndDescribed) {
 }
 
 TEST(Presets, UnknownFieldSuggestsTheNearestKnownOne) {
-  const std::string m = errorOf(R"({"N": 100, "mu": 0.3})");
+  const std::string m = presetErrorOf(R"({"N": 100, "mu": 0.3})");
   EXPECT_NE(m.find("unknown field 'mu'"), std::string::npos) << m;
   EXPECT_NE(m.find("did you mean 'mu_p'"), std::string::npos) << m;
-  const std::string far = errorOf(R"({"temperature": 3})");
+  const std::string far = presetErrorOf(R"({"temperature": 3})");
   EXPECT_NE(far.find("unknown field 'temperature'"), std::string::npos) << far;
 }
 
 TEST(Presets, WrongTypeNamesTheFieldAndTheType) {
-  const std::string m = errorOf(R"({"N": "many"})");
+  const std::string m = presetErrorOf(R"({"N": "many"})");
   EXPECT_NE(m.find("field 'N' must be an integer in [2, 50000000], got string \"many\""),
             std::string::npos)
       << m;
-  EXPECT_NE(errorOf(R"({"N": 100.5})").find("field 'N' must be an integer"), std::string::npos);
-  EXPECT_NE(errorOf(R"({"mu_p": true})").find("got boolean"), std::string::npos);
-  EXPECT_NE(errorOf(R"({"preparation": 3})").find("one of \"sediment\", \"direct\""),
+  EXPECT_NE(presetErrorOf(R"({"N": 100.5})").find("field 'N' must be an integer"),
+            std::string::npos);
+  EXPECT_NE(presetErrorOf(R"({"mu_p": true})").find("got boolean"), std::string::npos);
+  EXPECT_NE(presetErrorOf(R"({"preparation": 3})").find("one of \"sediment\", \"direct\""),
             std::string::npos);
 }
 
 TEST(Presets, BadBoundaryNamesTheFieldAndItsValues) {
-  const std::string m = errorOf(R"({"boundary": "periodic"})");
+  const std::string m = presetErrorOf(R"({"boundary": "periodic"})");
   EXPECT_NE(m.find("field 'boundary'"), std::string::npos) << m;
   EXPECT_NE(m.find("one of \"walls\", \"lees_edwards\""), std::string::npos) << m;
 }
 
 TEST(Presets, OutOfRangeNamesTheAllowedRange) {
-  const std::string m = errorOf(R"({"mu_p": -1})");
+  const std::string m = presetErrorOf(R"({"mu_p": -1})");
   EXPECT_NE(m.find("field 'mu_p' must be a number in [0, 100], got -1"), std::string::npos) << m;
-  EXPECT_NE(errorOf(R"({"J": 0})").find("field 'J' must be a number in (0, 10]"), std::string::npos)
+  EXPECT_NE(presetErrorOf(R"({"J": 0})").find("field 'J' must be a number in (0, 10]"),
+            std::string::npos)
       << "J = 0 is excluded";
-  EXPECT_NE(errorOf(R"({"size_distribution": "gaussian"})").find("got \"gaussian\""),
+  EXPECT_NE(presetErrorOf(R"({"size_distribution": "gaussian"})").find("got \"gaussian\""),
             std::string::npos);
 }
 
 TEST(Presets, InconsistentValuesNameBothFields) {
-  const std::string m = errorOf(R"({"d_min": 1.3, "d_max": 1.1})");
+  const std::string m = presetErrorOf(R"({"d_min": 1.3, "d_max": 1.1})");
   EXPECT_NE(m.find("'d_min'"), std::string::npos) << m;
   EXPECT_NE(m.find("'d_max'"), std::string::npos) << m;
   EXPECT_NE(m.find("inconsistent"), std::string::npos) << m;
-  EXPECT_NE(errorOf(R"({"strain": 0.05, "sample_every": 0.05})").find("'sample_every'"),
+  EXPECT_NE(presetErrorOf(R"({"strain": 0.05, "sample_every": 0.05})").find("'sample_every'"),
             std::string::npos);
 }
 
 TEST(Presets, SceneThatCannotBuildWallsIsRefusedBeforeAnyWork) {
-  const std::string m = errorOf(R"({"N": 10})");
+  const std::string m = presetErrorOf(R"({"N": 10})");
   EXPECT_NE(m.find("cannot build rough walls"), std::string::npos) << m;
   EXPECT_NE(m.find("'N'"), std::string::npos) << m;
-  EXPECT_NE(errorOf(R"({"N": 2})").find("cannot build rough walls"), std::string::npos);
-  EXPECT_NE(errorOf(R"({"N": 40, "Lx": 40})").find("gap of only"), std::string::npos);
+  EXPECT_NE(presetErrorOf(R"({"N": 2})").find("cannot build rough walls"), std::string::npos);
+  EXPECT_NE(presetErrorOf(R"({"N": 40, "Lx": 40})").find("gap of only"), std::string::npos);
 }
 
 TEST(Presets, SeveralProblemsAreReportedTogether) {
-  const std::string m = errorOf(R"({"mu_p": -1, "J": "fast", "colour": 1})");
+  const std::string m = presetErrorOf(R"({"mu_p": -1, "J": "fast", "colour": 1})");
   EXPECT_NE(m.find("3 problems"), std::string::npos) << m;
 }
 
