@@ -72,4 +72,12 @@ std::unique_ptr<Simulation> shearedBulkState(int64_t N, double mu, int threads) 
   return Simulation::restore(scene, in, threads);
 }
 
+std::unique_ptr<Simulation> restoredAs(const Simulation& prepared, const Scene& scene,
+                                       int threads) {
+  BinaryWriter saved;
+  prepared.save(saved);
+  BinaryReader in(saved.bytes().data(), saved.bytes().size());
+  return Simulation::restore(scene, in, threads);
+}
+
 }  // namespace shearlab::bench

@@ -15,5 +15,8 @@ Scene benchScene(int64_t N, double mu, double aspect = 1.0);
 std::unique_ptr<Simulation> shearedState(int64_t N, double mu, int threads, double aspect = 1.0);
 // The same scene in a Lees-Edwards box (boundary "lees_edwards"), prepared and sheared alike.
 std::unique_ptr<Simulation> shearedBulkState(int64_t N, double mu, int threads);
+// A prepared state restored into another scene (modules switched on or off on the very same
+// configuration), e.g. into an inertial one.
+std::unique_ptr<Simulation> restoredAs(const Simulation& prepared, const Scene& scene, int threads);
 
 }  // namespace shearlab::bench

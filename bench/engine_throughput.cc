@@ -89,10 +89,7 @@ void BM_IntegratorModule(benchmark::State& state) {
     scene.density = 1000;
     scene.restitution = 0.7;
   }
-  BinaryWriter saved;
-  prepared->save(saved);
-  BinaryReader in(saved.bytes().data(), saved.bytes().size());
-  auto sim = Simulation::restore(scene, in, 1);
+  auto sim = restoredAs(*prepared, scene, 1);
   const double grains = static_cast<double>(sim->state().p.size());
   for (auto _ : state) sim->step();
   state.counters["particle_steps_per_s"] = benchmark::Counter(

@@ -74,10 +74,7 @@ int main(int argc, char** argv) {
   scene.J = bench::kJ;
   scene.sample_every = 1.0;
   module.edit(scene);
-  BinaryWriter saved;
-  prepared->save(saved);
-  BinaryReader in(saved.bytes().data(), saved.bytes().size());
-  auto sim = Simulation::restore(scene, in, 1);
+  auto sim = bench::restoredAs(*prepared, scene, 1);
   sim->changeParameters(scene);  // sampling intervals and the end step from this scene
   const size_t samples0 = sim->samples().size();
   bench::measuredRun(*sim, steps);
