@@ -116,6 +116,8 @@ std::optional<EngineCommand> parseScriptLine(const std::string& raw, double& wai
 
 EngineThread::EngineThread(std::unique_ptr<Run> run, bool startPaused, EngineOptions options)
     : options_(options), paused_(startPaused) {
+  options_.maxBatch = std::max<int64_t>(1, options_.maxBatch);
+  autoBatch_ = std::min(autoBatch_, options_.maxBatch);
   status_.paused = startPaused;
   adopt(std::move(run));
   status_.runGeneration = 0;
@@ -404,7 +406,6 @@ void EngineThread::loop() {
     // Exactly the steps asked for while paused; batches of `batch_` while running.
     const bool paused = paused_ && pendingSteps_ == 0;
     if (paused) continue;
-    autoBatch_ = std::min(autoBatch_, std::max<int64_t>(1, options_.maxBatch));
     const int64_t n = paused_      ? std::min(pendingSteps_, autoBatch_)
                       : batch_ > 0 ? batch_
                                    : autoBatch_;
@@ -422,8 +423,7 @@ void EngineThread::loop() {
       }
       const double perStep = took / double(n);
       const double want = std::max(1e-3, interval / 4) / perStep;
-      autoBatch_ =
-          std::clamp<int64_t>(std::llround(want), 1, std::max<int64_t>(1, options_.maxBatch));
+      autoBatch_ = std::clamp<int64_t>(std::llround(want), 1, options_.maxBatch);
     }
     const int64_t done = stepsTaken(run_->simulation()) - before;
     pendingSteps_ -= std::min(pendingSteps_, done > 0 ? done : n);  // stepping counts them off
