@@ -7,6 +7,7 @@ add_library(shearlab_engine STATIC
   io/checkpoint.cc
   physics/boundaries.cc
   physics/contacts.cc
+  physics/implicit_integrator.cc
   physics/inertial_integrator.cc
   physics/inertial_observables.cc
   physics/integrators.cc

@@ -94,7 +94,9 @@ json observableDescriptions() {
       {"E_kin_na", "kinetic energy relative to the affine flow V^a, omega^a"},
       {"dEkin_dt", "change of E_kin over the interval / its duration"},
       {"D_coll", "dissipation of the normal dashpots (restitution e) (interval mean)"},
-      {"D_int", "leapfrog term sum m dV^2 / (2 dt): closes the per-step balance with D_normal"},
+      {"D_int",
+       "the scheme's own term: inertial, the leapfrog's sum m dV^2 / (2 dt); "
+       "overdamped_implicit, sum (F - C u) . V; null otherwise (interval mean)"},
       {"Dt_coll", "D_coll / (Omega p gamma_dot)"},
   };
 }

@@ -212,6 +212,9 @@ Sample measureSample(const SampleInputs& in, const IntervalSums& iv, const Conta
   out.chi = bulkContacts ? static_cast<double>(slidingBulk) / bulkContacts : nan;
   out.L_T = slidingBulk ? uTSum / slidingBulk / rate : nan;
   out.L_R = bulkContacts ? std::sqrt(vr2Sum / bulkContacts) / rate : nan;
+  // The implicit step's term stays out of the residual, which so shows the scheme's own
+  // dissipation (docs/physics.md "Implicit overdamped step").
+  if (in.implicitStep) out.D_int = iv.D_int / steps;
   if (in.density > 0) measureInertial(in, iv, out);
   return out;
 }

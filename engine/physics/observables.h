@@ -54,7 +54,7 @@ struct Sample {
   double I = NAN, St = NAN;            // inertial number gamma_dot D sqrt(rho/p), St = I^2 / J
   double E_kin = NAN, E_kin_na = NAN;  // kinetic energy: lab frame, relative to the affine flow
   double dEkin_dt = NAN;               // (E_kin change over the interval) / its duration
-  double D_coll = NAN, D_int = NAN;    // dashpot dissipation; the leapfrog's sum m dV^2 / (2 dt)
+  double D_coll = NAN, D_int = NAN;    // dashpot dissipation; the scheme's own term (leapfrog or implicit)
   double Dt_coll = NAN;                // D_coll / (Omega p gamma_dot)
 
   // Every field by its log name, in log order (the JSONL writer and the averages use this).
@@ -76,6 +76,7 @@ struct SampleInputs {
   bool preshear = false;
   bool periodicY = false;  // Lees-Edwards: the bulk is the whole box, seam pairs via images
   double density = 0;      // > 0: inertial mode (disk mass rho pi R^2)
+  bool implicitStep = false;  // overdamped_implicit: D_int is the scheme's own term
 };
 
 Sample measureSample(const SampleInputs& in, const IntervalSums& interval,

@@ -133,7 +133,7 @@ void Simulation::step() {
 void Simulation::stepPreparation() {
   if (neighbors_.stale(maxDisp2_, 0.0, state_.time)) rebuildNeighbors();
   StepInputs in;
-  in.dt = scene_.contactDt();
+  in.dt = scene_.preparationDt();
   in.law = law_;
   in.sedimentation = phase_ == Phase::Sediment ? &sedimentation_ : nullptr;
   in.maxDisplacement = scene_.prep_max_displacement;
@@ -275,6 +275,12 @@ void Simulation::stepShear() {
   if (scene_.inertial()) {
     inertial_.setMaterial({scene_.density, scene_.restitution, 1.0, state_.step == 0});
     last_ = inertial_.step(state_, neighbors_, walls_.get(), in);
+  } else if (scene_.implicit()) {
+    implicit_.setSolver({scene_.implicit_solver == ImplicitSolver::Cholesky
+                             ? ImplicitSolverKind::Cholesky
+                             : ImplicitSolverKind::ConjugateGradient,
+                         scene_.implicit_tolerance});
+    last_ = implicit_.step(state_, neighbors_, walls_.get(), in);
   } else {
     last_ = integrator_.step(state_, neighbors_, walls_.get(), in);
   }
@@ -301,6 +307,7 @@ const Sample& Simulation::takeSample() {
   in.preshear = state_.step <= preshearEndStep_ && preshearEndStep_ > 0;
   in.periodicY = leesEdwards();
   if (scene_.inertial()) in.density = scene_.density;
+  in.implicitStep = scene_.implicit();
   const double previousStrain = samples_.empty() ? 0.0 : samples_.back().strain;
   samples_.push_back(measureSample(in, interval_, minus(exact, contactsAtSample_)));
   if (rigidityDue(previousStrain)) {
@@ -359,6 +366,8 @@ std::string Simulation::status() const {
       << " (done at " << 20 * scene_.Delta << ")";
   else
     m << "strain " << strain() << " / " << scene_.strain;
+  if (shearing() && scene_.implicit() && implicit_.lastSolve().iterations > 0)
+    m << ", " << implicit_.lastSolve().iterations << " CG iterations per step";
   if ((phase_ == Phase::Sediment || phase_ == Phase::Relax) && prepStepsLeft_ >= 0)
     m << ", ~" << std::llround(prepStepsLeft_) << " steps left";
   return m.str();

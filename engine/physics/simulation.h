@@ -13,6 +13,7 @@
 #include "engine/io/binary_io.h"
 #include "engine/physics/boundaries.h"
 #include "engine/physics/contacts.h"
+#include "engine/physics/implicit_integrator.h"
 #include "engine/physics/inertial_integrator.h"
 #include "engine/physics/integrators.h"
 #include "engine/physics/neighbors.h"
@@ -61,10 +62,12 @@ class Simulation {
   const NeighborList& neighbors() const { return neighbors_; }
   const ContactLaw& contactLaw() const { return law_; }
   const StepRecord& lastStep() const { return last_; }
+  // The last implicit step's linear solve (zeros unless the scene is overdamped_implicit).
+  const ImplicitSolveStats& lastImplicitSolve() const { return implicit_.lastSolve(); }
   // Contact power of the last step (from the stored contacts and velocities).
   ContactPower lastStepContactPower() const { return storedContactPower(state_, neighbors_, law_); }
   double strain() const { return state_.strain; }
-  double dt() const { return shearing() ? scene_.dt() : scene_.contactDt(); }
+  double dt() const { return shearing() ? scene_.dt() : scene_.preparationDt(); }
   int64_t shearSteps() const { return endStep_; }  // the shear ends after this step
   int64_t prepSteps() const { return prepSteps_; }
   double shearProgress() const;
@@ -123,6 +126,7 @@ class Simulation {
   std::unique_ptr<Boundary> walls_;  // RoughWalls, or LeesEdwards (the sheared images)
   OverdampedExplicit integrator_;    // preparation, and the shear unless the scene is inertial
   InertialExplicit inertial_;
+  OverdampedImplicit implicit_;  // the shear of an overdamped_implicit scene
   Sedimentation sedimentation_;
   bool previousValid_ = false;  // stored velocities belong to the previous step
   bool countLagged_ = false;    // the previous step's contact power belongs to the shear

@@ -40,7 +40,7 @@ std::vector<StripGrain> sedimentedStrip(const Scene& scene, double Lx, Rng& rng)
   NeighborList nl;
   OverdampedExplicit integrator;
   StepInputs in;
-  in.dt = scene.contactDt();
+  in.dt = scene.preparationDt();
   in.law = law;
   in.sedimentation = &sed;
   in.maxDisplacement = scene.prep_max_displacement;

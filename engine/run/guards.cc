@@ -99,6 +99,12 @@ std::optional<std::string> excessiveOverlap(const Simulation& sim) {
   m << "overlap h/D = " << worst << " between disks " << wi << " and " << wj
     << " exceeds max_overlap = " << bound << where(sim) << "; its normal force is " << worst * kn
     << " p D. ";
+  if (sim.shearing() && sim.scene().implicit()) {
+    m << "The implicit step is stable at any dt, but a contact that forms during a step is "
+         "only felt at the next one: lower dt_factor (now "
+      << sim.scene().dt_factor << ")";
+    return m.str();
+  }
   // Tell apart a time step that does not resolve the contacts from forces that are real.
   const StabilityEstimate st = explicitStability(sim);
   if (st.dtLambda > 2)
@@ -256,7 +262,8 @@ StabilityEstimate explicitStability(const Simulation& sim, int iterations) {
 }
 
 std::optional<std::string> checkStability(const Simulation& sim) {
-  if (!sim.shearing()) return std::nullopt;
+  // The implicit step's linearised dynamics are stable at any dt.
+  if (!sim.shearing() || sim.scene().implicit()) return std::nullopt;
   const StabilityEstimate st = explicitStability(sim);
   if (!(st.dtLambda > 2)) return std::nullopt;
   const Scene& sc = sim.scene();

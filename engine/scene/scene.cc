@@ -5,9 +5,19 @@
 
 namespace shearlab {
 
+// An explicit shear refuses dt_factor above this (the schema's range before the implicit step).
+constexpr double kLargestExplicitDtFactor = 1.0;
+// An implicit scene prepares explicitly at the default step when its own is larger.
+constexpr double kImplicitPreparationDtFactor = 0.1;
+
 double Scene::dt() const {
   const double gd = gammaDot();
   return gd > 0 ? std::min(contactDt(), max_affine_step * Delta / gd) : contactDt();
+}
+
+double Scene::preparationDt() const {
+  if (!implicit()) return contactDt();
+  return std::min(dt_factor, kImplicitPreparationDtFactor) * kViscosity * kDragCoefficient / kn();
 }
 
 int64_t Scene::stepsPerStrain() const {
@@ -69,6 +79,22 @@ std::vector<std::string> checkSceneConsistency(const Scene& s) {
     fail(
         "fields 'integrator' (\"inertial\") and 'boundary' (\"lees_edwards\") cannot be combined "
         "yet: the inertial mode is tested between walls only");
+  if (s.implicit() && s.boundary == BoundaryKind::LeesEdwards)
+    fail(
+        "fields 'integrator' (\"overdamped_implicit\") and 'boundary' (\"lees_edwards\") cannot "
+        "be combined yet: the implicit step is written for walls only");
+  if (!s.implicit() && s.dt_factor > kLargestExplicitDtFactor) {
+    std::ostringstream m;
+    m << "field 'dt_factor' (" << s.dt_factor << ") must be at most " << kLargestExplicitDtFactor
+      << " with an explicit integrator (the explicit step is unstable beyond about 0.36); only "
+         "integrator \"overdamped_implicit\" takes larger steps";
+    fail(m.str());
+  }
+  if (!s.implicit() && (s.implicit_solver != Scene{}.implicit_solver ||
+                        s.implicit_tolerance != Scene{}.implicit_tolerance))
+    fail(
+        "fields 'implicit_solver' and 'implicit_tolerance' apply only with integrator "
+        "\"overdamped_implicit\"");
   if (!s.inertial() && (s.density != Scene{}.density || s.restitution != Scene{}.restitution))
     fail(
         "fields 'density' and 'restitution' apply only with integrator \"inertial\" (the "

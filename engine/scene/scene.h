@@ -12,7 +12,8 @@ namespace shearlab {
 enum class SizeDistribution { Uniform, Bidisperse };
 enum class Preparation { Sediment, Direct };
 enum class InitialLayout { Lattice, Random };
-enum class IntegratorKind { OverdampedExplicit, Inertial };
+enum class IntegratorKind { OverdampedExplicit, Inertial, OverdampedImplicit };
+enum class ImplicitSolver { ConjugateGradient, Cholesky };
 enum class BoundaryKind { Walls, LeesEdwards };
 
 // Drag coefficient of the study: c_d = 3 pi / (1 - phi0), phi0 = 0.76.
@@ -68,6 +69,9 @@ struct Scene {
   IntegratorKind integrator = IntegratorKind::OverdampedExplicit;
   double density = 1.0;      // inertial: rho, disk mass rho pi R^2 [eta0^2 / (p D^2)]
   double restitution = 0.5;  // inertial: normal restitution coefficient e of a collision
+  // Implicit: the linear solver of each step and its tolerance (conjugate gradient only).
+  ImplicitSolver implicit_solver = ImplicitSolver::ConjugateGradient;
+  double implicit_tolerance = 1e-6;
   BoundaryKind boundary = BoundaryKind::Walls;
   double skin = 0.2;
   double sample_every = 0.05;    // strain between samples
@@ -81,12 +85,15 @@ struct Scene {
   double kn() const { return kPressure / Delta; }
   double kt() const { return 0.5 * kn(); }
   double gammaDot() const { return J * kPressure / kViscosity; }
-  // The explicit step set by the contact time (preparation; the shear step below the cap).
+  // The step set by the contact time (the shear step below the cap).
   double contactDt() const { return dt_factor * kViscosity * kDragCoefficient / kn(); }
+  // Preparation always steps explicitly: an implicit scene's larger dt_factor is not used there.
+  double preparationDt() const;
   // The shear step: the contact step, or less where the affine cap binds (J > ~0.13 by default).
   double dt() const;
   bool friction() const { return mu_p > 0.0; }
   bool inertial() const { return integrator == IntegratorKind::Inertial; }
+  bool implicit() const { return integrator == IntegratorKind::OverdampedImplicit; }
   int64_t stepsPerStrain() const;
   int64_t shearSteps() const;
   int64_t stepsPerSample() const;

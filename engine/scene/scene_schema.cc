@@ -115,9 +115,12 @@ std::vector<FieldSpec> makeFields() {
       live(
           boolean("until_steady", &Scene::until_steady,
                   "Stop as soon as the steady-state criterion is met (strain is then a maximum).")),
-      live(number("dt_factor", &Scene::dt_factor, "-",
-                  "Time step in units of the contact time: dt = dt_factor eta0 c_d / k_n.", 0, 1.0,
-                  true)),
+      live(
+          number("dt_factor", &Scene::dt_factor, "-",
+                 "Time step in units of the contact time: dt = dt_factor eta0 c_d / k_n. At most 1 "
+                 "with an explicit integrator (stable below ~0.36); overdamped_implicit takes "
+                 "larger steps (preparation then steps at 0.1).",
+                 0, 1000, true)),
       // Hashed when set or where the cap binds: a scene whose step it changed gets a new hash,
       // so a run made before the cap is not resumed with another step; the others keep theirs.
       affineCap(hashedWhenSet(live(number(
@@ -165,10 +168,19 @@ std::vector<FieldSpec> makeFields() {
       live(number("preshear_rate", &Scene::preshear_rate, "-",
                   "Barostat of the pre-shear: d ln H / d strain = preshear_rate (p_top - p) / p.",
                   1e-3, 10, true)),
-      choice("integrator", &Scene::integrator, {"overdamped_explicit", "inertial"},
-             "Time integration scheme: overdamped_explicit (force balance, the study's model) "
-             "or inertial (disks with mass, leapfrog with implicit drag, restitution e; "
-             "preparation stays overdamped)."),
+      choice("integrator", &Scene::integrator,
+             {"overdamped_explicit", "inertial", "overdamped_implicit"},
+             "Time integration scheme: overdamped_explicit (force balance, the study's model), "
+             "inertial (disks with mass, leapfrog with implicit drag, restitution e; "
+             "preparation stays overdamped) or overdamped_implicit (the force balance with "
+             "linearised contact forces at the end of the step: stable at any dt_factor; "
+             "walls only)."),
+      hashedWhenSet(choice("implicit_solver", &Scene::implicit_solver, {"cg", "cholesky"},
+                           "Implicit: the linear solver of each step, conjugate gradient "
+                           "(warm-started) or sparse Cholesky.")),
+      hashedWhenSet(number("implicit_tolerance", &Scene::implicit_tolerance, "-",
+                           "Implicit, cg: relative residual at which each step's solve stops.",
+                           1e-14, 1e-2)),
       // Added with the inertial mode: hashed only when set, so older scenes keep their hashes.
       hashedWhenSet(number("density", &Scene::density, "eta0^2/(p D^2)",
                            "Inertial: disk mass per area rho (mass rho pi R^2); St = rho "

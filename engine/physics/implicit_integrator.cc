@@ -1,0 +1,297 @@
+#include "engine/physics/implicit_integrator.h"
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <stdexcept>
+
+#include "engine/physics/disk_move.h"
+
+namespace shearlab {
+
+// Each contact in touch at the start of the step: its rows, the relative velocity the known
+// motions alone give, and its state at the start (the force pass's Coulomb flag).
+void OverdampedImplicit::collectContacts(const State& s, const NeighborList& nl,
+                                         const StepInputs& in) {
+  const Particles& p = s.p;
+  const bool friction = in.law.friction() && nl.xi.size() == nl.pairs.size();
+  const double dt = in.dt;
+  contacts_.clear();
+  rows_.clear();
+  for (size_t i = 0; i + 1 < nl.start.size(); ++i)
+    for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
+      const PairState& pk = nl.pairs[k];
+      if (pk.fn <= 0) continue;
+      const auto j = static_cast<size_t>(pk.partner);
+      const double nx = pk.nx, ny = pk.ny;
+      const auto first = static_cast<int32_t>(rows_.size());
+      auto add = [&](int32_t dof, double cn, double ct) {
+        for (size_t r = first; r < rows_.size(); ++r)
+          if (rows_[r].dof == dof) {  // both grains of the top wall: one unknown
+            rows_[r].normal += cn, rows_[r].tangential += ct;
+            return;
+          }
+        rows_.push_back({dof, cn, ct});
+      };
+      auto addGrain = [&](size_t q, double sign) {  // +1 for j, -1 for i
+        if (dof_[q] >= 0) {
+          add(dof_[q], sign * nx, -sign * ny);
+          add(dof_[q] + 1, sign * ny, sign * nx);
+          if (friction) add(dof_[q] + 2, 0.0, -1.0);
+        } else if (wallDof_ >= 0 && p.kind[q] == static_cast<uint8_t>(Kind::TopWall)) {
+          add(wallDof_, sign * ny, sign * nx);
+        }
+      };
+      addGrain(j, 1.0);
+      addGrain(i, -1.0);
+      const auto count = static_cast<int32_t>(rows_.size()) - first;
+      if (count == 0) {  // two grains of one wall
+        rows_.resize(first);
+        continue;
+      }
+      const auto g = relativeVelocity(knownVx_[j] - knownVx_[i], knownVy_[j] - knownVy_[i], nx, ny,
+                                      p.R[i] * knownW_[i] + p.R[j] * knownW_[j]);
+      const double xi = friction ? nl.xi[k] : 0.0;
+      Coulomb state = Coulomb::Stick;
+      if (friction && pk.sliding) state = xi > 0 ? Coulomb::SlidePositive : Coulomb::SlideNegative;
+      contacts_.push_back({first, count, in.law.kn * dt, 0.0, g.normal, g.tangential, pk.fn,
+                           -in.law.kt * xi, xi, state, false});
+    }
+}
+
+void OverdampedImplicit::applyCoulombStates(const StepInputs& in) {
+  b_ = forces_;
+  const double ktDt = in.law.kt * in.dt, mu = in.law.mu;
+  for (ContactRows& c : contacts_) {
+    double dft = 0;  // a sliding contact's force change over the step: to the cap, against the slip
+    if (c.coulomb == Coulomb::Stick) {
+      c.ktDt = in.law.friction() ? ktDt : 0.0;
+    } else {
+      c.ktDt = 0;
+      dft = (c.coulomb == Coulomb::SlidePositive ? -mu : mu) * c.fn - c.ft;
+    }
+    for (int32_t r = c.first; r < c.first + c.count; ++r)
+      b_[rows_[r].dof] +=
+          rows_[r].tangential * (dft - c.ktDt * c.gt) - rows_[r].normal * c.knDt * c.gn;
+  }
+}
+
+// A sticking contact slides if its spring at the end of the step, xi + u_T dt, would pull
+// harder than the cap mu f_N (with f_N at the end of the step); a sliding one sticks if its
+// slip reverses. This is the force pass's own test, taken at the end of the step: the next
+// force pass then finds every contact in the state the step assumed. A contact switches at
+// most once per step: one held exactly at the cap would otherwise flip between the two for
+// ever (sticking, its spring pulls past the cap; sliding, its slip reverses); it stays in its
+// second state, and the next force pass settles it.
+int OverdampedImplicit::updateCoulombStates(const StepInputs& in) {
+  if (!in.law.friction()) return 0;
+  int switched = 0;
+  for (ContactRows& c : contacts_) {
+    if (c.switched) continue;
+    double un = c.gn, ut = c.gt;
+    for (int32_t r = c.first; r < c.first + c.count; ++r)
+      un += rows_[r].normal * u_[rows_[r].dof], ut += rows_[r].tangential * u_[rows_[r].dof];
+    if (c.coulomb == Coulomb::Stick) {
+      const double xiEnd = c.xi + ut * in.dt;
+      const double fnEnd = std::max(0.0, c.fn - c.knDt * un);
+      if (in.law.kt * std::abs(xiEnd) > in.law.mu * fnEnd * (1 + 1e-12)) {
+        c.coulomb = xiEnd > 0 ? Coulomb::SlidePositive : Coulomb::SlideNegative;
+        c.switched = true;
+        ++switched;
+      }
+    } else if (ut != 0 && (c.coulomb == Coulomb::SlidePositive) != (ut > 0)) {
+      c.coulomb = Coulomb::Stick;
+      c.switched = true;
+      ++switched;
+    }
+  }
+  return switched;
+}
+
+void OverdampedImplicit::applyOperator(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
+  y = drag_.cwiseProduct(x);
+  const Row* rows = rows_.data();
+  for (const ContactRows& c : contacts_) {
+    double un = 0, ut = 0;
+    for (int32_t r = c.first; r < c.first + c.count; ++r)
+      un += rows[r].normal * x[rows[r].dof], ut += rows[r].tangential * x[rows[r].dof];
+    const double fn = c.knDt * un, ft = c.ktDt * ut;
+    for (int32_t r = c.first; r < c.first + c.count; ++r)
+      y[rows[r].dof] += rows[r].normal * fn + rows[r].tangential * ft;
+  }
+}
+
+void OverdampedImplicit::solveConjugateGradient(const Eigen::VectorXd& guess) {
+  // Jacobi-preconditioned CG, from the last step's velocities.
+  Eigen::VectorXd diag = drag_;
+  for (const ContactRows& c : contacts_)
+    for (int32_t r = c.first; r < c.first + c.count; ++r)
+      diag[rows_[r].dof] += c.knDt * rows_[r].normal * rows_[r].normal +
+                            c.ktDt * rows_[r].tangential * rows_[r].tangential;
+  const Eigen::VectorXd invDiag = diag.cwiseInverse();
+  const double bNorm = b_.norm();
+  u_ = guess;
+  Eigen::VectorXd r(b_.size()), q(b_.size());
+  applyOperator(u_, q);
+  r = b_ - q;
+  Eigen::VectorXd z = invDiag.cwiseProduct(r), d = z;
+  double rz = r.dot(z);
+  const double target = settings_.tolerance * bNorm;
+  const int64_t maxIterations = std::max<int64_t>(100, 4 * b_.size());
+  int64_t it = 0;
+  double rNorm = r.norm();
+  while (rNorm > target && it < maxIterations) {
+    applyOperator(d, q);
+    const double alpha = rz / d.dot(q);
+    u_ += alpha * d;
+    r -= alpha * q;
+    rNorm = r.norm();
+    ++it;
+    if (rNorm <= target) break;
+    z = invDiag.cwiseProduct(r);
+    const double rzNext = r.dot(z);
+    d = z + (rzNext / rz) * d;
+    rz = rzNext;
+  }
+  stats_.iterations = it;
+  stats_.residual = bNorm > 0 ? rNorm / bNorm : 0.0;
+}
+
+void OverdampedImplicit::solveCholesky() {
+  std::vector<Eigen::Triplet<double>> triplets;
+  triplets.reserve(drag_.size() + 9 * rows_.size());
+  for (Eigen::Index a = 0; a < drag_.size(); ++a) triplets.emplace_back(a, a, drag_[a]);
+  for (const ContactRows& c : contacts_)
+    for (int32_t r = c.first; r < c.first + c.count; ++r)
+      for (int32_t t = c.first; t < c.first + c.count; ++t) {
+        const double v = c.knDt * rows_[r].normal * rows_[t].normal +
+                         c.ktDt * rows_[r].tangential * rows_[t].tangential;
+        if (v != 0) triplets.emplace_back(rows_[r].dof, rows_[t].dof, v);
+      }
+  Eigen::SparseMatrix<double> A(drag_.size(), drag_.size());
+  A.setFromTriplets(triplets.begin(), triplets.end());
+  Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt(A);
+  if (llt.info() != Eigen::Success)
+    throw std::runtime_error("implicit step: the Cholesky factorisation failed");
+  u_ = llt.solve(b_);
+  stats_.iterations = 0;
+  const double bNorm = b_.norm();
+  stats_.residual = bNorm > 0 ? (b_ - A * u_).norm() / bNorm : 0.0;
+}
+
+void OverdampedImplicit::solveOnce(const Eigen::VectorXd& guess) {
+  if (settings_.kind == ImplicitSolverKind::Cholesky)
+    solveCholesky();
+  else
+    solveConjugateGradient(guess);
+}
+
+StepRecord OverdampedImplicit::step(State& s, NeighborList& nl, Boundary* boundary,
+                                    const StepInputs& in) {
+  if (nl.periodicY) throw std::logic_error("the implicit step does not handle Lees-Edwards images");
+  StepRecord rec;
+  rec.gap = s.walls.gap();
+  const double lastTopVy = s.walls.topVy;
+  computeContactForces(s, nl, in.law, in.dt, in.previousValid, rec.previousContacts, in.threads);
+  const AffineFlow flow = applyBoundary(s, boundary, in, rec);  // the explicit wall, for now
+
+  Particles& p = s.p;
+  const size_t n = p.size();
+  const bool friction = in.law.friction() && nl.xi.size() == nl.pairs.size();
+  const int per = friction ? 3 : 2;
+  const double cd = translationalDrag(), wa = flow.omega();
+  dof_.assign(n, -1);
+  knownVx_.resize(n), knownVy_.resize(n), knownW_.resize(n);
+  int32_t m = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const uint8_t kind = p.kind[i];
+    if (kind == static_cast<uint8_t>(Kind::Free)) {
+      dof_[i] = m, m += per;
+      knownVx_[i] = flow.vx(p.y[i]), knownVy_[i] = flow.vy(p.y[i]), knownW_[i] = wa;
+    } else if (kind == static_cast<uint8_t>(Kind::TopWall)) {
+      knownVx_[i] = s.walls.topVx, knownVy_[i] = s.walls.topVy, knownW_[i] = 0;
+    } else {
+      knownVx_[i] = knownVy_[i] = knownW_[i] = 0;
+    }
+  }
+  const bool implicitWall = boundary && !in.affineDilation && !in.holdTopWall;
+  wallDof_ = implicitWall ? m++ : -1;
+  if (implicitWall)
+    for (size_t i = 0; i < n; ++i)
+      if (p.kind[i] == static_cast<uint8_t>(Kind::TopWall)) knownVy_[i] = 0;  // the unknown
+
+  // C u = F + (the linearised change): drags and forces; rotation rows in units of R domega,
+  // so that the matrix is symmetric.
+  drag_.resize(m);
+  forces_.setZero(m);
+  Eigen::VectorXd guess(m);  // the last step's non-affine velocities
+  for (size_t i = 0; i < n; ++i) {
+    const int32_t d = dof_[i];
+    if (d < 0) continue;
+    drag_[d] = drag_[d + 1] = cd;
+    forces_[d] = p.fx[i], forces_[d + 1] = p.fy[i];
+    guess[d] = p.vx[i] - knownVx_[i], guess[d + 1] = p.vy[i] - knownVy_[i];
+    if (friction) {
+      drag_[d + 2] = (4.0 / 3.0) * cd;
+      forces_[d + 2] = p.tq[i] / p.R[i];
+      guess[d + 2] = p.R[i] * (p.w[i] - wa);
+    }
+  }
+  if (implicitWall) {
+    drag_[wallDof_] = s.walls.drag;
+    forces_[wallDof_] = rec.walls.topY - in.pressure * s.Lx;
+    guess[wallDof_] = lastTopVy;
+  }
+  collectContacts(s, nl, in);
+  stats_ = ImplicitSolveStats{};
+  stats_.unknowns = m;
+  // Solve, then let the contacts whose Coulomb state the solution contradicts switch, and
+  // solve again (an active set; a few rounds at most, each warm-started).
+  constexpr int kMaxCoulombRounds = 8;
+  int64_t iterations = 0;
+  for (int round = 0; round < kMaxCoulombRounds; ++round) {
+    applyCoulombStates(in);
+    solveOnce(round == 0 ? guess : u_);
+    iterations += stats_.iterations;
+    ++stats_.solves;
+    if (updateCoulombStates(in) == 0) break;
+  }
+  stats_.iterations = iterations;
+  if (implicitWall) {
+    s.walls.topVy = u_[wallDof_];
+    rec.P_ext = boundary->externalPower(s, rec.walls);
+  }
+
+  const double dt = in.dt;
+  const double sinceBuild = s.time + dt - nl.time0;
+  const double affineShift = flow.gammaDot * sinceBuild;
+  double dvisc = 0, dint = 0, maxDisp2 = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const int32_t d = dof_[i];
+    double vx = knownVx_[i], vy = knownVy_[i], w = knownW_[i];
+    if (d >= 0) {
+      const double ux = u_[d], uy = u_[d + 1];
+      vx += ux, vy += uy;
+      dvisc += cd * (vx * ux + vy * uy);
+      dint += (p.fx[i] - cd * ux) * vx + (p.fy[i] - cd * uy) * vy;
+      if (friction) {
+        const double R = p.R[i], spin = u_[d + 2];  // R domega
+        w += spin / R;
+        dvisc += (4.0 / 3.0) * cd * R * w * spin;
+        dint += (p.tq[i] - (4.0 / 3.0) * cd * R * spin) * w;
+      }
+    } else if (p.kind[i] == static_cast<uint8_t>(Kind::TopWall)) {
+      vy = s.walls.topVy;
+    }
+    maxDisp2 = std::max(maxDisp2, moveDisk(p, i, vx, vy, w, dt, nl, affineShift, flow.origin));
+  }
+  rec.D_visc = dvisc;
+  rec.D_int = dint;
+  rec.maxDisp2 = maxDisp2;
+  if (boundary) boundary->advance(s, dt);
+  s.time += dt;
+  ++s.step;
+  return rec;
+}
+
+}  // namespace shearlab

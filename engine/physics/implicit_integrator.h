@@ -1,0 +1,90 @@
+// The implicit overdamped step (integrator "overdamped_implicit", docs/physics.md "Implicit
+// overdamped step"): the force balance of the explicit step, taken with the contact forces
+// linearised about the start of the step (one Newton step of backward Euler):
+//   C u = F(x) - dt K (V^known + u),   V = V^known + u,
+// with C the drags (c_d per translation, (4/3) c_d R^2 per rotation, eta_w for the top wall's
+// height), K the contact stiffness (k_n along n; k_t along t for rolling contacts; none for
+// sliding ones, whose force stays at the Coulomb cap over the step) and V^known the affine
+// flow for free disks and the imposed velocities of wall grains. The top wall's height is
+// solved with the disks; only the pre-shear's affine barostat stays explicit (it is soft by
+// construction). C + dt K is symmetric positive definite: the step is stable at any dt, and
+// conjugate gradient (Jacobi-preconditioned, started from the last step's velocities) or a
+// sparse Cholesky factorisation solves it. The conjugate gradient is matrix-free: it applies
+// K through the contacts' rows, which costs less than assembling it.
+//
+// Energy: contacts keep their lagged power (start-of-step forces, docs/physics.md), so the
+// per-step identity gains the scheme's own term
+//   P_ext = D_visc + D_cont + D_int,   D_int = sum_free (F - C u) . V   (= dt V.K.V + wall terms),
+// which vanishes like dt. Shear only: preparation runs the explicit step.
+#pragma once
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "engine/physics/integrators.h"
+
+namespace shearlab {
+
+enum class ImplicitSolverKind { ConjugateGradient, Cholesky };
+
+struct ImplicitSolverSettings {
+  ImplicitSolverKind kind = ImplicitSolverKind::ConjugateGradient;
+  double tolerance = 1e-6;  // CG: relative residual |b - A u| / |b|
+};
+
+struct ImplicitSolveStats {
+  int64_t unknowns = 0;
+  int64_t solves = 0;      // linear solves of the step (one more per round of Coulomb switches)
+  int64_t iterations = 0;  // CG iterations (0 for Cholesky)
+  double residual = 0;     // relative residual reached
+};
+
+class OverdampedImplicit final : public Integrator {
+ public:
+  void setSolver(const ImplicitSolverSettings& s) { settings_ = s; }
+  StepRecord step(State& s, NeighborList& nl, Boundary* boundary, const StepInputs& in) override;
+  const ImplicitSolveStats& lastSolve() const { return stats_; }
+
+  // One contact's two rows of B (relative normal and tangential velocity of the contact point
+  // in the unknowns), with the contact's stiffnesses times dt: K dt = B^T diag(kn, kt) B dt.
+  struct Row {
+    int32_t dof;
+    double normal, tangential;
+  };
+  // Coulomb state of a contact over the step: its tangential spring holds (Stick), or its
+  // force sits at the cap mu f_N against a slip of sign +1 or -1 along t (Slide).
+  enum class Coulomb : int8_t { Stick, SlidePositive, SlideNegative };
+  struct ContactRows {
+    int32_t first, count;  // its entries in rows_
+    double knDt, ktDt;     // ktDt is 0 unless the contact sticks
+    double gn, gt;         // relative velocity of the known motions alone
+    double fn, ft, xi;     // start of the step: forces and tangential spring
+    Coulomb coulomb;
+    bool switched;  // this step's solves changed its state already
+  };
+
+ private:
+  void collectContacts(const State& s, const NeighborList& nl, const StepInputs& in);
+  // b = the forces, the known motions' share and each sliding contact's force change to the
+  // cap; K's tangential part from the sticking contacts.
+  void applyCoulombStates(const StepInputs& in);
+  // Contacts whose state the solution contradicts switch; returns how many did.
+  int updateCoulombStates(const StepInputs& in);
+  void solveOnce(const Eigen::VectorXd& guess);
+  void applyOperator(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;  // y = (C + dt K) x
+  void solveConjugateGradient(const Eigen::VectorXd& guess);
+  void solveCholesky();
+
+  ImplicitSolverSettings settings_;
+  ImplicitSolveStats stats_;
+  // Per particle: its first unknown (x, y and, with friction, R domega), or -1 if it has none.
+  std::vector<int32_t> dof_;
+  int32_t wallDof_ = -1;                            // the top wall's v_y; -1 when explicit
+  std::vector<double> knownVx_, knownVy_, knownW_;  // V^known per particle
+  std::vector<ContactRows> contacts_;
+  std::vector<Row> rows_;
+  Eigen::VectorXd drag_;            // C, the diagonal
+  Eigen::VectorXd forces_, b_, u_;  // forces_: F(x) per unknown
+};
+
+}  // namespace shearlab

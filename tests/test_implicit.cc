@@ -1,0 +1,211 @@
+// The implicit overdamped step (integrator "overdamped_implicit", docs/physics.md "Implicit
+// overdamped step"): its per-step energy identity, agreement with the explicit step as dt -> 0,
+// stability far past the explicit limit, its two solvers, thread-count invariance, and the
+// scene checks that come with it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/run/guards.h"
+#include "preset_errors.h"
+#include "test_support.h"
+
+namespace shearlab {
+namespace {
+
+Scene implicitScene(double dtFactor, double mu = 0.5, double J = 0.05, int64_t N = 150) {
+  Scene sc = testing::quickScene(N, mu, J, 1.0);
+  sc.integrator = IntegratorKind::OverdampedImplicit;
+  sc.dt_factor = dtFactor;
+  return sc;
+}
+
+// Largest distance between the same free disk in two simulations.
+double largestSeparation(const Simulation& a, const Simulation& b) {
+  const Particles &p = a.state().p, &q = b.state().p;
+  double worst = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (!p.isFree(i)) continue;
+    const size_t j = testing::indexOf(b.state(), p.id[i]);
+    worst = std::max(worst, std::hypot(p.x[i] - q.x[j], p.y[i] - q.y[j]));
+  }
+  return worst;
+}
+
+TEST(Implicit, EnergyIdentityHoldsAtEveryShearStep) {
+  // P_ext = D_visc + D_cont + D_int with this step's numbers, to rounding, in the pre-shear
+  // (explicit affine barostat) and after it (the top wall's height solved with the disks).
+  for (double mu : {0.0, 0.5}) {
+    Scene sc = implicitScene(2.0, mu);
+    sc.preshear_strain = 0.1;
+    Simulation sim(sc);
+    sim.finishPreparation();
+    bool sawPreshear = false, sawModelWall = false;
+    for (int k = 0; k < 400; ++k) {
+      sawPreshear = sawPreshear || sim.inPreshear();
+      sim.advance(1);
+      sawModelWall = sawModelWall || !sim.inPreshear();
+      const StepRecord& r = sim.lastStep();
+      const ContactPower c = sim.lastStepContactPower();
+      const double scale = std::abs(r.P_ext) + std::abs(r.D_visc) + std::abs(c.normal) +
+                           std::abs(c.sliding) + std::abs(c.rolling) + std::abs(r.D_int);
+      ASSERT_NEAR((r.P_ext - r.D_visc - c.total() - r.D_int) / scale, 0.0, 1e-10)
+          << "mu_p " << mu << " step " << k;
+    }
+    EXPECT_TRUE(sawPreshear && sawModelWall);
+  }
+}
+
+TEST(Implicit, SchemeTermVanishesLikeTheStep) {
+  // D_int = sum (F - C u) . V is the dt V.K.V of the linearisation: it shrinks with dt, at
+  // most linearly (the implicit step damps the stiff modes' velocities, so a little slower),
+  // and it is a small share of P_ext at small steps.
+  auto share = [](double dtFactor) {
+    Scene sc = implicitScene(dtFactor);
+    sc.preshear_strain = 0.1;
+    sc.strain = 0.4;
+    Simulation sim(sc);
+    sim.finishPreparation();
+    double dint = 0, power = 0;
+    while (!sim.done()) {
+      sim.advance(1);
+      if (sim.inPreshear() || sim.strain() < 0.2) continue;
+      dint += sim.lastStep().D_int, power += sim.lastStep().P_ext;
+    }
+    return dint / power;
+  };
+  const double coarse = share(0.4), fine = share(0.1);
+  EXPECT_GT(fine, 0.0) << "the scheme dissipates";
+  EXPECT_LT(fine, 1e-3);
+  EXPECT_GT(coarse / fine, 1.5) << "coarse " << coarse << " fine " << fine;
+  EXPECT_LT(coarse / fine, 4.4) << "dt is 4x larger: " << coarse << " fine " << fine;
+}
+
+TEST(Implicit, AgreesWithTheExplicitStepAsTheStepShrinks) {
+  // Both schemes are first order: from the same prepared packing, over the same shear time,
+  // the disks' positions differ by O(dt), much less than the overlap scale Delta.
+  auto separation = [](double dtFactor) {
+    Scene sc = testing::quickScene(150, 0.5, 0.05, 1.0);
+    sc.preshear_strain = 0;
+    sc.dt_factor = dtFactor;
+    Simulation explicitSim(sc);
+    sc.integrator = IntegratorKind::OverdampedImplicit;
+    Simulation implicitSim(sc);
+    explicitSim.finishPreparation();
+    implicitSim.finishPreparation();
+    EXPECT_EQ(largestSeparation(explicitSim, implicitSim), 0.0) << "the same preparation";
+    const auto steps = std::llround(0.02 / (sc.gammaDot() * sc.dt()));  // strain 0.02
+    explicitSim.advance(steps);
+    implicitSim.advance(steps);
+    return largestSeparation(explicitSim, implicitSim);
+  };
+  const double coarse = separation(0.1), fine = separation(0.05);
+  const Scene sc;
+  EXPECT_LT(coarse, 0.5 * sc.Delta);
+  EXPECT_NEAR(coarse / fine, 2.0, 0.6) << "coarse " << coarse << " fine " << fine;
+}
+
+TEST(Implicit, StaysFiniteAndBoundedTwentyTimesPastTheExplicitLimit) {
+  Scene sc = implicitScene(0.1, 0.5, 1e-3, 200);
+  Simulation probe(sc);
+  probe.finishPreparation();
+  probe.advance(1);
+  // The explicit step is stable below dt lambda_max = 2.
+  const StabilityEstimate st = explicitStability(probe);
+  const double limit = sc.dt_factor * 2.0 / st.dtLambda;
+  sc.dt_factor = 20 * limit;
+  sc.strain = 0.5;
+  sc.preshear_strain = 0.1;
+  Simulation sim(sc);
+  sim.finishPreparation();
+  double worstOverlap = 0, firstGap = sim.state().walls.gap(), gapSpread = 0;
+  while (!sim.done()) {
+    sim.advance(1);
+    ASSERT_FALSE(checkState(sim)) << *checkState(sim);
+    for (const PairState& pk : sim.neighbors().pairs)
+      worstOverlap = std::max(worstOverlap, pk.fn / sc.kn());
+    gapSpread = std::max(gapSpread, std::abs(sim.state().walls.gap() / firstGap - 1));
+  }
+  EXPECT_GT(sc.dt_factor, 5.0) << "limit " << limit;
+  // Bounded, not accurate: a contact that forms during a step is felt only at the next one.
+  EXPECT_LT(worstOverlap, 0.05) << "h / D";
+  EXPECT_LT(gapSpread, 0.1);
+  EXPECT_GT(sim.lastImplicitSolve().iterations, 0);
+}
+
+TEST(Implicit, SlidingContactsDissipateAtLargeSteps) {
+  // The Coulomb state is decided at the end of the step (stick or slide against the slip), so
+  // sliding contacts dissipate even at dt_factor 10. Deciding it at the start instead let a
+  // sliding contact's fixed force drive its slip backwards: the contacts chattered, D_slid
+  // went strongly negative and mu fell from 0.32 to 0.12 at J = 1e-4.
+  Scene sc = implicitScene(10.0, 0.5, 1e-3, 200);
+  sc.preshear_strain = 0.1;
+  Simulation sim(sc);
+  sim.finishPreparation();
+  sim.advance(300);
+  double sliding = 0, visc = 0;
+  int dissipating = 0;
+  const int steps = 400;
+  for (int k = 0; k < steps; ++k) {
+    sim.advance(1);
+    const double slid = sim.lastStepContactPower().sliding;
+    sliding += slid, visc += sim.lastStep().D_visc;
+    dissipating += slid > 0;
+  }
+  EXPECT_GT(dissipating, 0.95 * steps);
+  EXPECT_GT(sliding, 0.05 * visc) << "sliding " << sliding << " viscous " << visc;
+  EXPECT_LE(sim.lastImplicitSolve().solves, 8);
+}
+
+TEST(Implicit, CholeskyAndConjugateGradientGiveTheSameStep) {
+  Scene sc = implicitScene(3.0);
+  sc.preshear_strain = 0;
+  sc.implicit_tolerance = 1e-12;
+  Simulation cg(sc);
+  sc.implicit_solver = ImplicitSolver::Cholesky;
+  Simulation chol(sc);
+  cg.finishPreparation();
+  chol.finishPreparation();
+  cg.advance(20);
+  chol.advance(20);
+  EXPECT_LT(largestSeparation(cg, chol), 1e-9);
+  EXPECT_LT(chol.lastImplicitSolve().residual, 1e-12);
+  EXPECT_EQ(chol.lastImplicitSolve().iterations, 0);
+}
+
+TEST(Implicit, ResultsDoNotDependOnTheThreadCount) {
+  Scene sc = implicitScene(2.0, 0.5, 0.05, 600);
+  sc.preshear_strain = 0.05;
+  Simulation one(sc, 1), two(sc, 2);
+  one.finishPreparation();
+  two.finishPreparation();
+  one.advance(300);
+  two.advance(300);
+  EXPECT_EQ(largestSeparation(one, two), 0.0);
+  EXPECT_EQ(one.state().walls.yTop, two.state().walls.yTop);
+}
+
+TEST(Implicit, PreparationStepsExplicitlyAtTheDefaultStep) {
+  const Scene sc = implicitScene(5.0);
+  Simulation sim(sc);
+  EXPECT_DOUBLE_EQ(sim.dt(), Scene{}.dt_factor * sc.contactDt() / sc.dt_factor);
+  sim.finishPreparation();
+  EXPECT_DOUBLE_EQ(sim.dt(), sc.dt());
+}
+
+TEST(Implicit, SceneChecksNameTheFields) {
+  std::string m = presetErrorOf(R"({"dt_factor": 3})");
+  EXPECT_NE(m.find("'dt_factor' (3) must be at most 1"), std::string::npos) << m;
+  EXPECT_NE(m.find("overdamped_implicit"), std::string::npos) << m;
+  EXPECT_EQ(presetErrorOf(R"({"integrator": "overdamped_implicit", "dt_factor": 3})"), "");
+  m = presetErrorOf(R"({"integrator": "overdamped_implicit", "boundary": "lees_edwards"})");
+  EXPECT_NE(m.find("'integrator'"), std::string::npos) << m;
+  EXPECT_NE(m.find("'boundary'"), std::string::npos) << m;
+  m = presetErrorOf(R"({"implicit_solver": "cholesky"})");
+  EXPECT_NE(m.find("'implicit_solver'"), std::string::npos) << m;
+  m = presetErrorOf(R"({"integrator": "overdamped_implicit", "implicit_tolerance": 0.5})");
+  EXPECT_NE(m.find("implicit_tolerance"), std::string::npos) << m;
+}
+
+}  // namespace
+}  // namespace shearlab
