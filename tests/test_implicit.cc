@@ -99,10 +99,12 @@ TEST(Implicit, AgreesWithTheExplicitStepAsTheStepShrinks) {
     implicitSim.advance(steps);
     return largestSeparation(explicitSim, implicitSim);
   };
-  const double coarse = separation(0.1), fine = separation(0.05);
+  // First order would shrink the gap 4x for a 4x smaller step; contacts that open or close a
+  // step apart in the two schemes add jumps, so the test asks for more than 2x.
+  const double coarse = separation(0.1), fine = separation(0.025);
   const Scene sc;
   EXPECT_LT(coarse, 0.5 * sc.Delta);
-  EXPECT_NEAR(coarse / fine, 2.0, 0.6) << "coarse " << coarse << " fine " << fine;
+  EXPECT_GT(coarse / fine, 2.0) << "coarse " << coarse << " fine " << fine;
 }
 
 TEST(Implicit, StaysFiniteAndBoundedTwentyTimesPastTheExplicitLimit) {

@@ -3,27 +3,38 @@
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "engine/physics/disk_move.h"
 
 namespace shearlab {
 
-// Each contact in touch at the start of the step: its rows, the relative velocity the known
-// motions alone give, and its state at the start (the force pass's Coulomb flag).
+// Pairs closer than this gap (in D) at the start are candidates: a step may close them.
+constexpr double kCandidateGap = 0.1;
+
+// Each pair in touch at the start of the step, or close enough that the step may close it:
+// its rows, the relative velocity the known motions alone give, and its state at the start.
 void OverdampedImplicit::collectContacts(const State& s, const NeighborList& nl,
                                          const StepInputs& in) {
   const Particles& p = s.p;
   const bool friction = in.law.friction() && nl.xi.size() == nl.pairs.size();
-  const double dt = in.dt;
+  const double dt = in.dt, kn = in.law.kn, kt = in.law.kt;
   contacts_.clear();
   rows_.clear();
   for (size_t i = 0; i + 1 < nl.start.size(); ++i)
     for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
       const PairState& pk = nl.pairs[k];
-      if (pk.fn <= 0) continue;
       const auto j = static_cast<size_t>(pk.partner);
-      const double nx = pk.nx, ny = pk.ny;
+      const double rc = p.R[i] + p.R[j];
+      double nx = pk.nx, ny = pk.ny, fnLinear = pk.fn;
+      if (pk.fn <= 0) {  // a gap: the force pass left no normal
+        const double dx = p.x[j] - p.x[i] + pk.image * s.Lx, dy = p.y[j] - p.y[i];
+        const double r = std::sqrt(dx * dx + dy * dy);
+        if (r >= rc + kCandidateGap || r == 0) continue;
+        nx = dx / r, ny = dy / r;
+        fnLinear = kn * (rc - r);
+      }
       const auto first = static_cast<int32_t>(rows_.size());
       auto add = [&](int32_t dof, double cn, double ct) {
         for (size_t r = first; r < rows_.size(); ++r)
@@ -51,57 +62,81 @@ void OverdampedImplicit::collectContacts(const State& s, const NeighborList& nl,
       }
       const auto g = relativeVelocity(knownVx_[j] - knownVx_[i], knownVy_[j] - knownVy_[i], nx, ny,
                                       p.R[i] * knownW_[i] + p.R[j] * knownW_[j]);
-      const double xi = friction ? nl.xi[k] : 0.0;
+      const bool touching = pk.fn > 0;
+      const double xi = friction && touching ? nl.xi[k] : 0.0;
       Coulomb state = Coulomb::Stick;
-      if (friction && pk.sliding) state = xi > 0 ? Coulomb::SlidePositive : Coulomb::SlideNegative;
-      contacts_.push_back({first, count, in.law.kn * dt, 0.0, g.normal, g.tangential, pk.fn,
-                           -in.law.kt * xi, xi, state, false});
+      if (friction && touching && pk.sliding)
+        state = xi > 0 ? Coulomb::SlidePositive : Coulomb::SlideNegative;
+      ContactRows c{};
+      c.first = first, c.count = count;
+      c.knDt = kn * dt;
+      c.gn = g.normal, c.gt = g.tangential;
+      c.fnLinear = fnLinear;
+      c.fn = pk.fn, c.ft = -kt * xi, c.xi = xi;
+      c.fnEnd = pk.fn;
+      c.touching = touching, c.fresh = !touching;
+      c.coulomb = state;
+      contacts_.push_back(c);
     }
 }
 
-void OverdampedImplicit::applyCoulombStates(const StepInputs& in) {
+void OverdampedImplicit::applyContactStates(const StepInputs& in) {
   b_ = forces_;
-  const double ktDt = in.law.kt * in.dt, mu = in.law.mu;
+  const double knDt = in.law.kn * in.dt, ktDt = in.law.kt * in.dt, mu = in.law.mu;
+  const bool friction = in.law.friction();
   for (ContactRows& c : contacts_) {
-    double dft = 0;  // a sliding contact's force change over the step: to the cap, against the slip
-    if (c.coulomb == Coulomb::Stick) {
-      c.ktDt = in.law.friction() ? ktDt : 0.0;
+    // Force changes over the step that the state fixes, and the stiffnesses it leaves.
+    double dfn = 0, dft = 0;
+    c.knDt = c.ktDt = 0;
+    if (!c.touching) {  // open at the end: whatever the force pass found goes
+      dfn = -c.fn, dft = -c.ft;
     } else {
-      c.ktDt = 0;
-      dft = (c.coulomb == Coulomb::SlidePositive ? -mu : mu) * c.fn - c.ft;
+      c.knDt = knDt;
+      dfn = c.fnLinear - c.fn - knDt * c.gn;  // a closing gap's spring starts from its gap
+      if (!friction || c.fresh) {
+        dft = -c.ft;  // the force pass starts a new contact's spring at zero
+      } else if (c.coulomb == Coulomb::Stick) {
+        c.ktDt = ktDt;
+        dft = -ktDt * c.gt;
+      } else {
+        dft = (c.coulomb == Coulomb::SlidePositive ? -mu : mu) * std::max(0.0, c.fnEnd) - c.ft;
+      }
     }
     for (int32_t r = c.first; r < c.first + c.count; ++r)
-      b_[rows_[r].dof] +=
-          rows_[r].tangential * (dft - c.ktDt * c.gt) - rows_[r].normal * c.knDt * c.gn;
+      b_[rows_[r].dof] += rows_[r].normal * dfn + rows_[r].tangential * dft;
   }
 }
 
-// A sticking contact slides if its spring at the end of the step, xi + u_T dt, would pull
-// harder than the cap mu f_N (with f_N at the end of the step); a sliding one sticks if its
-// slip reverses. This is the force pass's own test, taken at the end of the step: the next
-// force pass then finds every contact in the state the step assumed. A contact switches at
-// most once per step: one held exactly at the cap would otherwise flip between the two for
-// ever (sticking, its spring pulls past the cap; sliding, its slip reverses); it stays in its
-// second state, and the next force pass settles it.
-int OverdampedImplicit::updateCoulombStates(const StepInputs& in) {
-  if (!in.law.friction()) return 0;
+// The force pass's own tests, taken at the end of the step, so that the next force pass
+// finds every contact in the state the step assumed: a pair touches if its spring is
+// compressed at the end (a gap that closes, a contact that does not open); a sticking contact
+// slides if its spring at the end, xi + u_T dt, would pull harder than mu f_N; a sliding one
+// sticks if its slip reverses. Each state switches at most once per step: a contact held
+// exactly at the cap would otherwise flip for ever (sticking, its spring pulls past the cap;
+// sliding, its slip reverses); it keeps its second state, and the next force pass settles it.
+int OverdampedImplicit::updateContactStates(const StepInputs& in) {
   int switched = 0;
   for (ContactRows& c : contacts_) {
-    if (c.switched) continue;
     double un = c.gn, ut = c.gt;
     for (int32_t r = c.first; r < c.first + c.count; ++r)
       un += rows_[r].normal * u_[rows_[r].dof], ut += rows_[r].tangential * u_[rows_[r].dof];
+    c.fnEnd = c.fnLinear - in.law.kn * in.dt * un;
+    if (!c.switchedNormal && c.touching != (c.fnEnd > 0)) {
+      c.touching = !c.touching;
+      c.switchedNormal = true;
+      ++switched;
+    }
+    if (!in.law.friction() || !c.touching || c.fresh || c.switchedCoulomb) continue;
     if (c.coulomb == Coulomb::Stick) {
       const double xiEnd = c.xi + ut * in.dt;
-      const double fnEnd = std::max(0.0, c.fn - c.knDt * un);
-      if (in.law.kt * std::abs(xiEnd) > in.law.mu * fnEnd * (1 + 1e-12)) {
+      if (in.law.kt * std::abs(xiEnd) > in.law.mu * std::max(0.0, c.fnEnd) * (1 + 1e-12)) {
         c.coulomb = xiEnd > 0 ? Coulomb::SlidePositive : Coulomb::SlideNegative;
-        c.switched = true;
+        c.switchedCoulomb = true;
         ++switched;
       }
     } else if (ut != 0 && (c.coulomb == Coulomb::SlidePositive) != (ut > 0)) {
       c.coulomb = Coulomb::Stick;
-      c.switched = true;
+      c.switchedCoulomb = true;
       ++switched;
     }
   }
@@ -121,7 +156,7 @@ void OverdampedImplicit::applyOperator(const Eigen::VectorXd& x, Eigen::VectorXd
   }
 }
 
-void OverdampedImplicit::solveConjugateGradient(const Eigen::VectorXd& guess) {
+void OverdampedImplicit::solveConjugateGradient(const Eigen::VectorXd& guess, double tolerance) {
   // Jacobi-preconditioned CG, from the last step's velocities.
   Eigen::VectorXd diag = drag_;
   for (const ContactRows& c : contacts_)
@@ -136,7 +171,7 @@ void OverdampedImplicit::solveConjugateGradient(const Eigen::VectorXd& guess) {
   r = b_ - q;
   Eigen::VectorXd z = invDiag.cwiseProduct(r), d = z;
   double rz = r.dot(z);
-  const double target = settings_.tolerance * bNorm;
+  const double target = tolerance * bNorm;
   const int64_t maxIterations = std::max<int64_t>(100, 4 * b_.size());
   int64_t it = 0;
   double rNorm = r.norm();
@@ -179,11 +214,11 @@ void OverdampedImplicit::solveCholesky() {
   stats_.residual = bNorm > 0 ? (b_ - A * u_).norm() / bNorm : 0.0;
 }
 
-void OverdampedImplicit::solveOnce(const Eigen::VectorXd& guess) {
+void OverdampedImplicit::solveOnce(const Eigen::VectorXd& guess, double tolerance) {
   if (settings_.kind == ImplicitSolverKind::Cholesky)
     solveCholesky();
   else
-    solveConjugateGradient(guess);
+    solveConjugateGradient(guess, tolerance);
 }
 
 StepRecord OverdampedImplicit::step(State& s, NeighborList& nl, Boundary* boundary,
@@ -245,16 +280,25 @@ StepRecord OverdampedImplicit::step(State& s, NeighborList& nl, Boundary* bounda
   collectContacts(s, nl, in);
   stats_ = ImplicitSolveStats{};
   stats_.unknowns = m;
-  // Solve, then let the contacts whose Coulomb state the solution contradicts switch, and
-  // solve again (an active set; a few rounds at most, each warm-started).
-  constexpr int kMaxCoulombRounds = 8;
+  // Solve, then let the contacts whose state (touching, Coulomb) the solution contradicts switch,
+  // and solve again (an active set; a few rounds at most, each warm-started). The rounds that
+  // only decide states solve to 1e-3; the solve of the settled states to the tolerance.
+  constexpr int kMaxStateRounds = 8;
+  const double tight = settings_.tolerance, loose = std::max(tight, 1e-3);
   int64_t iterations = 0;
-  for (int round = 0; round < kMaxCoulombRounds; ++round) {
-    applyCoulombStates(in);
-    solveOnce(round == 0 ? guess : u_);
+  for (int round = 0; round < kMaxStateRounds; ++round) {
+    applyContactStates(in);
+    const bool last = round == kMaxStateRounds - 1;
+    solveOnce(round == 0 ? guess : u_, last ? tight : loose);
     iterations += stats_.iterations;
     ++stats_.solves;
-    if (updateCoulombStates(in) == 0) break;
+    const bool settled = updateContactStates(in) == 0;
+    if (settled && !last && loose > tight) {
+      solveOnce(u_, tight);
+      iterations += stats_.iterations;
+      ++stats_.solves;
+    }
+    if (settled || last) break;
   }
   stats_.iterations = iterations;
   if (implicitWall) {

@@ -34,7 +34,7 @@ struct ImplicitSolverSettings {
 
 struct ImplicitSolveStats {
   int64_t unknowns = 0;
-  int64_t solves = 0;      // linear solves of the step (one more per round of Coulomb switches)
+  int64_t solves = 0;      // linear solves of the step (one more per round of contact switches)
   int64_t iterations = 0;  // CG iterations (0 for Cholesky)
   double residual = 0;     // relative residual reached
 };
@@ -56,23 +56,27 @@ class OverdampedImplicit final : public Integrator {
   enum class Coulomb : int8_t { Stick, SlidePositive, SlideNegative };
   struct ContactRows {
     int32_t first, count;  // its entries in rows_
-    double knDt, ktDt;     // ktDt is 0 unless the contact sticks
+    double knDt, ktDt;     // 0 unless the contact touches at the end (and, for ktDt, sticks)
     double gn, gt;         // relative velocity of the known motions alone
-    double fn, ft, xi;     // start of the step: forces and tangential spring
+    double fnLinear;       // k_n (R_i + R_j - r) at the start: < 0 for a gap
+    double fn, ft, xi;     // the force pass's forces (0 for a gap) and tangential spring
+    double fnEnd;          // f_N at the end of the step, from the last solve
+    bool touching;         // in touch at the end of the step
+    bool fresh;            // a gap at the start: no tangential force over this step
     Coulomb coulomb;
-    bool switched;  // this step's solves changed its state already
+    bool switchedNormal, switchedCoulomb;  // this step's solves changed that state already
   };
 
  private:
   void collectContacts(const State& s, const NeighborList& nl, const StepInputs& in);
-  // b = the forces, the known motions' share and each sliding contact's force change to the
-  // cap; K's tangential part from the sticking contacts.
-  void applyCoulombStates(const StepInputs& in);
+  // b = the forces, the known motions' share, and each contact's force change that its state
+  // fixes (a sliding one's to the cap, a separating one's to zero); K from the touching ones.
+  void applyContactStates(const StepInputs& in);
   // Contacts whose state the solution contradicts switch; returns how many did.
-  int updateCoulombStates(const StepInputs& in);
-  void solveOnce(const Eigen::VectorXd& guess);
+  int updateContactStates(const StepInputs& in);
+  void solveOnce(const Eigen::VectorXd& guess, double tolerance);
   void applyOperator(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;  // y = (C + dt K) x
-  void solveConjugateGradient(const Eigen::VectorXd& guess);
+  void solveConjugateGradient(const Eigen::VectorXd& guess, double tolerance);
   void solveCholesky();
 
   ImplicitSolverSettings settings_;
