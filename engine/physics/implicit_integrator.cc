@@ -281,24 +281,22 @@ StepRecord OverdampedImplicit::step(State& s, NeighborList& nl, Boundary* bounda
   stats_ = ImplicitSolveStats{};
   stats_.unknowns = m;
   // Solve, then let the contacts whose state (touching, Coulomb) the solution contradicts switch,
-  // and solve again (an active set; a few rounds at most, each warm-started). The rounds that
-  // only decide states solve to 1e-3; the solve of the settled states to the tolerance.
+  // and solve again (an active set; a few rounds at most, each warm-started). Rounds solve to
+  // 1e-3 while states still switch; once they settle, to the tolerance, and if that solution
+  // still switches one, the rounds go on at the tolerance: the states the step keeps are those
+  // of its final solve, whichever the solver.
   constexpr int kMaxStateRounds = 8;
-  const double tight = settings_.tolerance, loose = std::max(tight, 1e-3);
+  double tolerance = std::max(settings_.tolerance, 1e-3);
   int64_t iterations = 0;
   for (int round = 0; round < kMaxStateRounds; ++round) {
     applyContactStates(in);
-    const bool last = round == kMaxStateRounds - 1;
-    solveOnce(round == 0 ? guess : u_, last ? tight : loose);
+    if (round == kMaxStateRounds - 1) tolerance = settings_.tolerance;
+    solveOnce(round == 0 ? guess : u_, tolerance);
     iterations += stats_.iterations;
     ++stats_.solves;
     const bool settled = updateContactStates(in) == 0;
-    if (settled && !last && loose > tight) {
-      solveOnce(u_, tight);
-      iterations += stats_.iterations;
-      ++stats_.solves;
-    }
-    if (settled || last) break;
+    if (settled && tolerance == settings_.tolerance) break;
+    if (settled) tolerance = settings_.tolerance;  // solve the settled states again, tightly
   }
   stats_.iterations = iterations;
   if (implicitWall) {
