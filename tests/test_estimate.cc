@@ -1,9 +1,14 @@
 // The cost estimate's arithmetic on scenes with known steps, and the command on a preset.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
 #include "cli_support.h"
 #include "engine/physics/prepare.h"
 #include "engine/run/estimate.h"
+#include "engine/run/systematics.h"
 #include "test_support.h"
 
 namespace shearlab {
@@ -55,6 +60,60 @@ TEST(Estimate, TheCommandPrintsStepsTimeAndMemoryForAPresetByName) {
   const cli::Result bad = cli::run({"estimate", "no-such-preset"});
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.err.find("no-such-preset"), std::string::npos) << bad.err;
+}
+
+TEST(Estimate, SystematicsInterpolateTheAccuracyMap) {
+  const auto& delta = accuracyMapDelta();
+  // At a measured setting, the measured difference; at the reference or finer, none.
+  const Offset at = offsetFromMap(delta, 1e-3);
+  EXPECT_TRUE(at.inMap);
+  EXPECT_DOUBLE_EQ(at.phi, delta[2].phi - delta[0].phi);
+  EXPECT_DOUBLE_EQ(offsetFromMap(delta, 1e-5).phi, 0.0);
+  // Between two, log-linearly: halfway in log(Delta), halfway in phi.
+  const double mid = std::sqrt(3e-4 * 1e-3);
+  EXPECT_NEAR(offsetFromMap(delta, mid).phi, 0.5 * (delta[1].phi + delta[2].phi) - delta[0].phi,
+              1e-12);
+  EXPECT_FALSE(offsetFromMap(delta, 0.05).inMap);
+  // N runs the other way: fewer disks move away from the 4,000-disk reference.
+  EXPECT_DOUBLE_EQ(offsetFromMap(accuracyMapN(), 8000).phi, 0.0);
+  EXPECT_GT(offsetFromMap(accuracyMapN(), 500).phi, 0.0);
+  EXPECT_FALSE(offsetFromMap(accuracyMapN(), 100).inMap);
+}
+
+TEST(Estimate, SystematicsLineNamesEachKnobsOffset) {
+  Scene sc;  // Delta 1e-3, dt_factor 0.1
+  sc.N = 400;
+  const std::string m = describeSystematics(sc);
+  EXPECT_NE(m.find("Delta 0.001: phi +0.0061, mu +0.027 against Delta = 1e-4"), std::string::npos)
+      << m;
+  EXPECT_NE(m.find("N 400: phi +0.0044"), std::string::npos) << m;
+  EXPECT_NE(m.find("dt_factor 0.1: no effect resolved"), std::string::npos) << m;
+  sc.Delta = 0.05;
+  sc.dt_factor = 0.5;
+  EXPECT_NE(describeSystematics(sc).find("Delta 0.05: beyond the map"), std::string::npos);
+  EXPECT_NE(describeSystematics(sc).find("dt_factor 0.5: beyond the map"), std::string::npos);
+}
+
+TEST(Estimate, SystematicsTableIsTheAccuracyMapsJson) {
+  // The table in engine/run/systematics.cc must be the one docs/accuracy.md shows.
+  std::ifstream in(std::string(SHEARLAB_SOURCE_DIR) + "/docs/images/accuracy-quick/accuracy.json");
+  ASSERT_TRUE(in) << "docs/images/accuracy-quick/accuracy.json";
+  const nlohmann::json map = nlohmann::json::parse(in);
+  auto check = [&](const char* knob, const std::vector<MapPoint>& table) {
+    ASSERT_EQ(map.at(knob).size(), table.size()) << knob;
+    for (const MapPoint& point : table) {
+      bool found = false;
+      for (const auto& row : map.at(knob))
+        if (std::stod(row.at("setting").get<std::string>()) == point.setting) {
+          found = true;
+          EXPECT_DOUBLE_EQ(row.at("mu").at("mean").get<double>(), point.mu) << knob;
+          EXPECT_DOUBLE_EQ(row.at("phi").at("mean").get<double>(), point.phi) << knob;
+        }
+      EXPECT_TRUE(found) << knob << " " << point.setting;
+    }
+  };
+  check("Delta", accuracyMapDelta());
+  check("N", accuracyMapN());
 }
 
 }  // namespace

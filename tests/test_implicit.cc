@@ -34,7 +34,7 @@ double largestSeparation(const Simulation& a, const Simulation& b) {
 
 TEST(Implicit, EnergyIdentityHoldsAtEveryShearStep) {
   // P_ext = D_visc + D_cont + D_int with this step's numbers, to rounding, in the pre-shear
-  // (explicit affine barostat) and after it (the top wall's height solved with the disks).
+  // (its lighter wall) and after it, the top wall's height solved with the disks throughout.
   for (double mu : {0.0, 0.5}) {
     Scene sc = implicitScene(2.0, mu);
     sc.preshear_strain = 0.1;

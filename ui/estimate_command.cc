@@ -8,6 +8,7 @@
 #include "engine/io/preset.h"
 #include "engine/physics/simulation.h"
 #include "engine/run/estimate.h"
+#include "engine/run/systematics.h"
 #include "preset_lookup.h"
 #include "run_command.h"
 
@@ -30,7 +31,9 @@ int estimateCommand(const std::vector<std::string>& args) {
               [&](const std::string& v) { rate = parseNumber("--rate", v, 1, 1e12, "a rate"); })
       .epilog(
           "The rate is measured on a copy of the scene with at most 400 disks: the cost per "
-          "particle-step hardly depends on N (docs/benchmarks.md).");
+          "particle-step hardly depends on N (docs/benchmarks.md). The second line is the "
+          "systematic error of Delta, N and dt_factor that the accuracy map measured "
+          "(docs/accuracy.md).");
   return runParsed(parser, args, [&] {
     Scene scene;
     try {
@@ -46,6 +49,7 @@ int estimateCommand(const std::vector<std::string>& args) {
     if (rate == 0) rate = measureRateOneThread(scene);
     const CostEstimate e = estimateCost(scene, rate, threads);
     std::printf("shearlab estimate: %s: %s\n", scene.name.c_str(), describeCost(e).c_str());
+    std::printf("shearlab estimate: %s\n", describeSystematics(scene).c_str());
     return int(kExitOk);
   });
 }

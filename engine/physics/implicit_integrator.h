@@ -6,8 +6,8 @@
 // height), K the contact stiffness (k_n along n; k_t along t for rolling contacts; none for
 // sliding ones, whose force stays at the Coulomb cap over the step) and V^known the affine
 // flow for free disks and the imposed velocities of wall grains. The top wall's height is
-// solved with the disks; only the pre-shear's affine barostat stays explicit (it is soft by
-// construction). C + dt K is symmetric positive definite: the step is stable at any dt, and
+// solved with the disks, in the pre-shear too (Simulation leaves the affine barostat off for
+// implicit scenes: an explicit update of the whole packing, unstable at large steps). C + dt K is symmetric positive definite: the step is stable at any dt, and
 // conjugate gradient (Jacobi-preconditioned, started from the last step's velocities) or a
 // sparse Cholesky factorisation solves it. The conjugate gradient is matrix-free: it applies
 // K through the contacts' rows, which costs less than assembling it.

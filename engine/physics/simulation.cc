@@ -269,7 +269,10 @@ void Simulation::stepShear() {
   in.previousValid = previousValid_;
   in.threads = threads_;
   const bool preshear = inPreshear();
-  in.affineDilation = preshear || leesEdwards();  // the Lees-Edwards barostat is always on
+  // The Lees-Edwards barostat is always on. An implicit scene's pre-shear keeps its wall with
+  // the disks in the solve instead: the affine barostat is an explicit update of the whole
+  // packing, unstable at large steps (dt_factor 30 overlapped 0.15 D at J = 1e-4).
+  in.affineDilation = (preshear && !scene_.implicit()) || leesEdwards();
   in.pressure = kPressure;
   if (preshear || leesEdwards()) setTopWallDrag();  // follows H
   if (scene_.inertial()) {

@@ -1,0 +1,90 @@
+#include "engine/run/systematics.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace shearlab {
+namespace {
+
+// tools/accuracy_map.py's table of `shearlab sweep presets/sweep-accuracy-quick.json`
+// (docs/images/accuracy-quick/accuracy.json; tests/test_estimate.cc checks they agree).
+const std::vector<MapPoint> kDelta = {{1e-4, 0.7032865583, 0.7189440359},
+                                      {3e-4, 0.716584352, 0.7222353655},
+                                      {1e-3, 0.7298539213, 0.7250123913},
+                                      {3e-3, 0.6190128006, 0.7302212828},
+                                      {1e-2, 0.6540587283, 0.7478255898}};
+const std::vector<MapPoint> kN = {{4000, 0.753917592, 0.7227050347},
+                                  {1000, 0.7298539213, 0.7250123913},
+                                  {250, 0.6581054466, 0.7282455202}};
+// The yardstick: the scatter between seeds 7, 8 and 9 of the same scene.
+constexpr double kSeedScatterMu = 0.02, kSeedScatterPhi = 0.0008;
+// dt_factor: no trend resolved between these (phi within 0.004, mu within its error bars).
+constexpr double kDtFactorMin = 0.05, kDtFactorMax = 0.3;
+
+std::string signedNumber(double v, const char* format) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, format, v);
+  return (v >= 0 ? "+" : "") + std::string(buf);
+}
+
+}  // namespace
+
+const std::vector<MapPoint>& accuracyMapDelta() {
+  return kDelta;
+}
+const std::vector<MapPoint>& accuracyMapN() {
+  return kN;
+}
+
+Offset offsetFromMap(const std::vector<MapPoint>& map, double setting) {
+  Offset o;
+  const MapPoint& ref = map.front();
+  const bool increasing = map.back().setting > ref.setting;  // away from the reference
+  const auto beyond = [&](double a, double b) { return increasing ? a > b : a < b; };
+  if (!beyond(setting, ref.setting)) return o.inMap = true, o;  // the reference or finer
+  for (size_t k = 1; k < map.size(); ++k) {
+    const MapPoint &a = map[k - 1], &b = map[k];
+    if (beyond(setting, b.setting)) continue;
+    const double t = std::log(setting / a.setting) / std::log(b.setting / a.setting);
+    o.inMap = true;
+    o.mu = a.mu + t * (b.mu - a.mu) - ref.mu;
+    o.phi = a.phi + t * (b.phi - a.phi) - ref.phi;
+    return o;
+  }
+  return o;  // beyond the coarsest measured setting
+}
+
+std::string describeSystematics(const Scene& s) {
+  std::string m =
+      "systematic error from the accuracy map (mu_p 0.5, J 1e-2, 1,000 disks; docs/accuracy.md; "
+      "seed scatter";
+  char buf[160];
+  std::snprintf(buf, sizeof buf, " mu %.2f, phi %.4f): ", kSeedScatterMu, kSeedScatterPhi);
+  m += buf;
+  const Offset d = offsetFromMap(kDelta, s.Delta);
+  if (!d.inMap)
+    std::snprintf(buf, sizeof buf, "Delta %g: beyond the map (1e-4 to 1e-2)", s.Delta);
+  else
+    std::snprintf(buf, sizeof buf, "Delta %g: phi %s, mu %s against Delta = 1e-4", s.Delta,
+                  signedNumber(d.phi, "%.4f").c_str(), signedNumber(d.mu, "%.3f").c_str());
+  m += buf;
+  const Offset n = offsetFromMap(kN, double(s.N));
+  if (!n.inMap)
+    std::snprintf(buf, sizeof buf, "; N %lld: below the map (250 to 4,000)", (long long)s.N);
+  else
+    std::snprintf(buf, sizeof buf, "; N %lld: phi %s, mu %s against 4,000 disks", (long long)s.N,
+                  signedNumber(n.phi, "%.4f").c_str(), signedNumber(n.mu, "%.3f").c_str());
+  m += buf;
+  if (s.implicit())
+    std::snprintf(buf, sizeof buf,
+                  "; dt_factor %g (implicit): see docs/accuracy.md \"The implicit step\"",
+                  s.dt_factor);
+  else if (s.dt_factor >= kDtFactorMin && s.dt_factor <= kDtFactorMax)
+    std::snprintf(buf, sizeof buf, "; dt_factor %g: no effect resolved (0.05 to 0.3)", s.dt_factor);
+  else
+    std::snprintf(buf, sizeof buf, "; dt_factor %g: beyond the map (0.05 to 0.3)", s.dt_factor);
+  m += buf;
+  return m;
+}
+
+}  // namespace shearlab
