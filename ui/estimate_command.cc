@@ -30,7 +30,8 @@ int estimateCommand(const std::vector<std::string>& args) {
               "one thread's rate instead of measuring it here (about 0.5 s)",
               [&](const std::string& v) { rate = parseNumber("--rate", v, 1, 1e12, "a rate"); })
       .epilog(
-          "The rate is measured on a copy of the scene with at most 400 disks: the cost per "
+          "The rate is measured on a copy of the scene with at most 400 disks (1,000 for an "
+          "implicit scene): the cost per "
           "particle-step hardly depends on N (docs/benchmarks.md). The second line is the "
           "systematic error of Delta, N and dt_factor that the accuracy map measured "
           "(docs/accuracy.md).");

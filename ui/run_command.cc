@@ -247,8 +247,12 @@ int RunCommand::finish() {
 // Long runs say what they will cost before any work (`shearlab estimate` for any run).
 static void printEstimateIfLong(const Scene& scene, int threads) {
   constexpr double kLongParticleSteps = 2e9;  // about a minute on one core
+  // An implicit step costs ~60 explicit ones (3.9e5 particle-steps/s at dt_factor 10 against
+  // 2.3e7, docs/accuracy.md): its runs count as long at 60x fewer particle-steps.
+  const double stepCost = scene.implicit() ? 60.0 : 1.0;
   const CostEstimate rough = estimateCost(scene, 2e7, threads);
-  if (double(rough.prepSteps + rough.shearSteps) * rough.grains < kLongParticleSteps) return;
+  if (double(rough.prepSteps + rough.shearSteps) * rough.grains * stepCost < kLongParticleSteps)
+    return;
   const CostEstimate e = estimateCost(scene, measureRateOneThread(scene), threads);
   std::fprintf(stderr, "shearlab: estimate: %s\n", describeCost(e).c_str());
 }

@@ -14,6 +14,7 @@ namespace shearlab {
 namespace {
 
 constexpr int64_t kCalibrationDisks = 400;
+constexpr int64_t kImplicitCalibrationDisks = 1000;
 constexpr int64_t kGrainsPerThread = 3000;  // below this a second thread does not pay
 
 std::string withCommas(int64_t n) {
@@ -78,12 +79,16 @@ CostEstimate estimateCost(const Scene& s, double rateOneThread, int threads) {
 
 double measureRateOneThread(const Scene& s, double calibrationSeconds) {
   Scene small = s;
-  small.N = std::min<int64_t>(s.N, kCalibrationDisks);
+  // An implicit step's solve takes more iterations in a larger packing: calibrate it larger.
+  small.N = std::min<int64_t>(s.N, s.implicit() ? kImplicitCalibrationDisks : kCalibrationDisks);
   small.Lx = 0;        // the box follows the disks
   small.strain = 1e6;  // never ends while timed
   small.until_steady = false;
   small.schedule.clear();
   small.rigidity_every = s.rigidity_every;
+  // An implicit step's cost varies from step to step with its contact-state rounds: a longer
+  // sample (a 0.3 s one put 1,000 disks at J = 1e-4 anywhere between -30% and +20%).
+  if (s.implicit()) calibrationSeconds = std::max(calibrationSeconds, 1.0);
   Simulation sim(small, 1);
   sim.finishPreparation();
   using Clock = std::chrono::steady_clock;

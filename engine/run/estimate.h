@@ -28,7 +28,8 @@ int64_t expectedPreparationSteps(const Scene& s);
 // the speed-up of t threads is taken as 1 + 0.6 (t - 1) for N >= 3,000 grains per thread, else
 // no speed-up (the measured 1.46x at 4,000 disks on 2 threads, and the default thread choice).
 CostEstimate estimateCost(const Scene& s, double rateOneThread, int threads);
-// Measures the rate on this machine: a copy of `s` with at most 400 disks, prepared, then
+// Measures the rate on this machine: a copy of `s` with at most 400 disks (1,000 and at least
+// 1 s for an implicit scene, whose solve grows with the packing), prepared, then
 // timed over `calibrationSeconds` of shear steps.
 double measureRateOneThread(const Scene& s, double calibrationSeconds = 0.3);
 
