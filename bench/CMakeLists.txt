@@ -8,3 +8,6 @@ target_link_libraries(shearlab_instructions PRIVATE shearlab_engine)
 
 add_executable(shearlab_modules module_costs.cc bench_states.cc)
 target_link_libraries(shearlab_modules PRIVATE shearlab_engine)
+
+add_executable(shearlab_implicit_solver implicit_solver.cc)
+target_link_libraries(shearlab_implicit_solver PRIVATE shearlab_io)
