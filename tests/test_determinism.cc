@@ -68,10 +68,21 @@ Scene inertialScene() {
   return s;
 }
 
+// The implicit step: no state of its own (its CG starts from the stored velocities, its contact
+// states from the force pass's), so a restored run must continue exactly.
+Scene implicitScene() {
+  Scene s = testing::quickScene(200, 0.5, 0.05, 5.0);  // 1,270 steps: 254 per strain
+  s.integrator = IntegratorKind::OverdampedImplicit;
+  s.dt_factor = 2;
+  return s;
+}
+
 TEST(Determinism, RestoredSimulationContinuesBitIdentically) {
-  for (int shearSteps : {-1, 1000, 1001}) {  // during preparation, and during shear
-    // 1001: the inertial scene, resumed in the shear.
-    const Scene sc = shearSteps == 1001 ? inertialScene() : scene();
+  for (int shearSteps : {-1, 1000, 1001, 1002}) {  // during preparation, and during shear
+    // 1001: the inertial scene, 1002: the implicit one, resumed in the shear.
+    const Scene sc = shearSteps == 1001   ? inertialScene()
+                     : shearSteps == 1002 ? implicitScene()
+                                          : scene();
     Simulation a(sc, 1);
     if (shearSteps < 0) {
       a.advance(500);
