@@ -3,11 +3,13 @@
 // linearised about the start of the step (one Newton step of backward Euler):
 //   C u = F(x) - dt K (V^known + u),   V = V^known + u,
 // with C the drags (c_d per translation, (4/3) c_d R^2 per rotation, eta_w for the top wall's
-// height), K the contact stiffness (k_n along n; k_t along t for rolling contacts; none for
-// sliding ones, whose force stays at the Coulomb cap over the step) and V^known the affine
-// flow for free disks and the imposed velocities of wall grains. The top wall's height is
-// solved with the disks, in the pre-shear too (Simulation leaves the affine barostat off for
-// implicit scenes: an explicit update of the whole packing, unstable at large steps). C + dt K is symmetric positive definite: the step is stable at any dt, and
+// height), K the stiffness of the contacts in touch at the end of the step (k_n along n; k_t
+// along t for sticking contacts; none for sliding ones, whose force sits at the Coulomb cap),
+// found by an active set, and V^known the affine flow for free disks and the imposed velocities
+// of wall grains. The top wall's height is solved with the disks, in the pre-shear too
+// (Simulation leaves the affine barostat off for implicit scenes: an explicit update of the
+// whole packing, unstable at large steps). C + dt K is symmetric positive definite: the step is
+// stable at any dt, and
 // conjugate gradient (Jacobi-preconditioned, started from the last step's velocities) or a
 // sparse Cholesky factorisation solves it. The conjugate gradient is matrix-free: it applies
 // K through the contacts' rows, which costs less than assembling it.
