@@ -5,6 +5,7 @@ add_library(shearlab_engine STATIC
   analysis/steady_report.cc
   analysis/steady_state.cc
   io/checkpoint.cc
+  physics/adaptive_step.cc
   physics/boundaries.cc
   physics/contacts.cc
   physics/implicit_integrator.cc
@@ -18,6 +19,7 @@ add_library(shearlab_engine STATIC
   physics/prepare.cc
   physics/simulation.cc
   physics/state.cc
+  physics/stiffest_mode.cc
   physics/wall_strips.cc
   run/guards.cc
   run/snapshot.cc

@@ -15,6 +15,7 @@ add_executable(shearlab_tests
   test_guards.cc
   test_hard_cases.cc
   test_lees_edwards.cc
+  test_adaptive_step.cc
   test_implicit.cc
   test_inertial.cc
   test_install.cc

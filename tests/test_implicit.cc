@@ -20,18 +20,6 @@ Scene implicitScene(double dtFactor, double mu = 0.5, double J = 0.05, int64_t N
   return sc;
 }
 
-// Largest distance between the same free disk in two simulations.
-double largestSeparation(const Simulation& a, const Simulation& b) {
-  const Particles &p = a.state().p, &q = b.state().p;
-  double worst = 0;
-  for (size_t i = 0; i < p.size(); ++i) {
-    if (!p.isFree(i)) continue;
-    const size_t j = testing::indexOf(b.state(), p.id[i]);
-    worst = std::max(worst, std::hypot(p.x[i] - q.x[j], p.y[i] - q.y[j]));
-  }
-  return worst;
-}
-
 TEST(Implicit, EnergyIdentityHoldsAtEveryShearStep) {
   // P_ext = D_visc + D_cont + D_int with this step's numbers, to rounding, in the pre-shear
   // (its lighter wall) and after it, the top wall's height solved with the disks throughout.
@@ -93,11 +81,11 @@ TEST(Implicit, AgreesWithTheExplicitStepAsTheStepShrinks) {
     Simulation implicitSim(sc);
     explicitSim.finishPreparation();
     implicitSim.finishPreparation();
-    EXPECT_EQ(largestSeparation(explicitSim, implicitSim), 0.0) << "the same preparation";
+    EXPECT_EQ(testing::largestSeparation(explicitSim, implicitSim), 0.0) << "the same preparation";
     const auto steps = std::llround(0.02 / (sc.gammaDot() * sc.dt()));  // strain 0.02
     explicitSim.advance(steps);
     implicitSim.advance(steps);
-    return largestSeparation(explicitSim, implicitSim);
+    return testing::largestSeparation(explicitSim, implicitSim);
   };
   // First order would shrink the gap 4x for a 4x smaller step; contacts that open or close a
   // step apart in the two schemes add jumps, so the test asks for more than 2x.
@@ -172,7 +160,7 @@ TEST(Implicit, CholeskyAndConjugateGradientGiveTheSameStep) {
   chol.advance(20);
   // The same step up to contacts at the margin of a state switch, which each solver's path
   // through the rounds may decide a step apart: within 0.005 Delta after 20 steps.
-  EXPECT_LT(largestSeparation(cg, chol), 5e-3 * sc.Delta);
+  EXPECT_LT(testing::largestSeparation(cg, chol), 5e-3 * sc.Delta);
   EXPECT_LT(chol.lastImplicitSolve().residual, 1e-12);
   EXPECT_EQ(chol.lastImplicitSolve().iterations, 0);
 }
@@ -185,7 +173,7 @@ TEST(Implicit, ResultsDoNotDependOnTheThreadCount) {
   two.finishPreparation();
   one.advance(300);
   two.advance(300);
-  EXPECT_EQ(largestSeparation(one, two), 0.0);
+  EXPECT_EQ(testing::largestSeparation(one, two), 0.0);
   EXPECT_EQ(one.state().walls.yTop, two.state().walls.yTop);
 }
 

@@ -1,5 +1,6 @@
 // Small builders shared by the tests: hand-placed disks and quick sheared scenes.
 #pragma once
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -35,6 +36,18 @@ inline size_t indexOf(const State& s, int32_t id) {
   for (size_t i = 0; i < s.p.size(); ++i)
     if (s.p.id[i] == id) return i;
   return s.p.size();
+}
+
+// Largest distance between the same free disk in two simulations.
+inline double largestSeparation(const Simulation& a, const Simulation& b) {
+  const Particles &p = a.state().p, &q = b.state().p;
+  double worst = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (!p.isFree(i)) continue;
+    const size_t j = indexOf(b.state(), p.id[i]);
+    worst = std::max(worst, std::hypot(p.x[i] - q.x[j], p.y[i] - q.y[j]));
+  }
+  return worst;
 }
 
 // One force pass; returns the lagged contact power it computed.

@@ -227,7 +227,8 @@ StepRecord OverdampedImplicit::step(State& s, NeighborList& nl, Boundary* bounda
   StepRecord rec;
   rec.gap = s.walls.gap();
   const double lastTopVy = s.walls.topVy;
-  computeContactForces(s, nl, in.law, in.dt, in.previousValid, rec.previousContacts, in.threads);
+  computeContactForces(s, nl, in.law, laggedDt(in), in.previousValid, rec.previousContacts,
+                       in.threads);
   const AffineFlow flow = applyBoundary(s, boundary, in, rec);  // the explicit wall, for now
 
   Particles& p = s.p;
@@ -307,17 +308,19 @@ StepRecord OverdampedImplicit::step(State& s, NeighborList& nl, Boundary* bounda
   const double dt = in.dt;
   const double sinceBuild = s.time + dt - nl.time0;
   const double affineShift = flow.gammaDot * sinceBuild;
-  double dvisc = 0, dint = 0, maxDisp2 = 0;
+  double dvisc = 0, dint = 0, maxDisp2 = 0, maxU2 = 0, maxSpin2 = 0;
   for (size_t i = 0; i < n; ++i) {
     const int32_t d = dof_[i];
     double vx = knownVx_[i], vy = knownVy_[i], w = knownW_[i];
     if (d >= 0) {
       const double ux = u_[d], uy = u_[d + 1];
+      maxU2 = std::max(maxU2, ux * ux + uy * uy);
       vx += ux, vy += uy;
       dvisc += cd * (vx * ux + vy * uy);
       dint += (p.fx[i] - cd * ux) * vx + (p.fy[i] - cd * uy) * vy;
       if (friction) {
         const double R = p.R[i], spin = u_[d + 2];  // R domega
+        maxSpin2 = std::max(maxSpin2, spin * spin);
         w += spin / R;
         dvisc += (4.0 / 3.0) * cd * R * w * spin;
         dint += (p.tq[i] - (4.0 / 3.0) * cd * R * spin) * w;
@@ -330,6 +333,7 @@ StepRecord OverdampedImplicit::step(State& s, NeighborList& nl, Boundary* bounda
   rec.D_visc = dvisc;
   rec.D_int = dint;
   rec.maxDisp2 = maxDisp2;
+  rec.maxSpeed = std::sqrt(maxU2) + std::sqrt(maxSpin2);
   if (boundary) boundary->advance(s, dt);
   s.time += dt;
   ++s.step;

@@ -62,7 +62,8 @@ StepRecord InertialExplicit::step(State& s, NeighborList& nl, Boundary* boundary
                                   const StepInputs& in) {
   StepRecord rec;
   rec.gap = s.walls.gap();
-  computeContactForces(s, nl, in.law, in.dt, in.previousValid, rec.previousContacts, in.threads);
+  computeContactForces(s, nl, in.law, laggedDt(in), in.previousValid, rec.previousContacts,
+                       in.threads);
   addDashpots(s, nl, in.law.kn, material_, dashpot_);
   const AffineFlow flow = applyBoundary(s, boundary, in, rec);
 

@@ -22,6 +22,7 @@ void applySedimentation(State& s, const Sedimentation& sed) {
 struct RowResult {
   double dvisc = 0;
   double maxDisp2 = 0;
+  double maxU2 = 0, maxSpin2 = 0;  // squared non-affine speed and R domega
 };
 
 template <bool Friction, bool Capped>
@@ -33,7 +34,7 @@ void integrateRow(State& s, const NeighborList& nl, const AffineFlow& flow, doub
   const double wa = flow.omega();
   const double topVx = s.walls.topVx, topVy = s.walls.topVy;
   const double affineShift = flow.gammaDot * sinceBuild;
-  double dvisc = 0, maxDisp2 = 0;
+  double dvisc = 0, maxDisp2 = 0, maxU2 = 0, maxSpin2 = 0;
   for (int32_t i = begin; i < end; ++i) {
     const uint8_t kind = p.kind[i];
     double vx, vy, w;
@@ -46,10 +47,12 @@ void integrateRow(State& s, const NeighborList& nl, const AffineFlow& flow, doub
       }
       vx = vax + ux;
       vy = flow.vy(p.y[i]) + uy;
+      maxU2 = std::max(maxU2, ux * ux + uy * uy);
       const double Ri = p.R[i];
       if (Friction) {
         double dw = p.tq[i] / rotationalDrag(Ri);
         if (Capped && std::abs(dw) * Ri * dt > cap) dw = std::copysign(cap / (Ri * dt), dw);
+        maxSpin2 = std::max(maxSpin2, Ri * Ri * dw * dw);
         w = wa + dw;
         dvisc += cd * (vx * ux + vy * uy + (4.0 / 3.0) * Ri * Ri * w * dw);
       } else {
@@ -65,6 +68,8 @@ void integrateRow(State& s, const NeighborList& nl, const AffineFlow& flow, doub
   }
   out.dvisc = dvisc;
   out.maxDisp2 = maxDisp2;
+  out.maxU2 = maxU2;
+  out.maxSpin2 = maxSpin2;
 }
 
 template <bool Friction, bool Capped>
@@ -77,10 +82,14 @@ void integrateAll(State& s, const NeighborList& nl, const AffineFlow& flow, doub
   for (int r = 0; r < rows; ++r)
     integrateRow<Friction, Capped>(s, nl, flow, dt, cap, sinceBuild, nl.rowStart[r],
                                    nl.rowStart[r + 1], row[r]);
+  double maxU2 = 0, maxSpin2 = 0;
   for (const auto& r : row) {
     rec.D_visc += r.dvisc;
     rec.maxDisp2 = std::max(rec.maxDisp2, r.maxDisp2);
+    maxU2 = std::max(maxU2, r.maxU2);
+    maxSpin2 = std::max(maxSpin2, r.maxSpin2);
   }
+  rec.maxSpeed = std::sqrt(maxU2) + std::sqrt(maxSpin2);
 }
 
 }  // namespace
@@ -109,7 +118,8 @@ StepRecord OverdampedExplicit::step(State& s, NeighborList& nl, Boundary* bounda
                                     const StepInputs& in) {
   StepRecord rec;
   rec.gap = s.walls.gap();
-  computeContactForces(s, nl, in.law, in.dt, in.previousValid, rec.previousContacts, in.threads);
+  computeContactForces(s, nl, in.law, laggedDt(in), in.previousValid, rec.previousContacts,
+                       in.threads);
   if (in.sedimentation) applySedimentation(s, *in.sedimentation);
   const AffineFlow flow = applyBoundary(s, boundary, in, rec);
   const bool friction = in.law.friction();

@@ -19,6 +19,9 @@ struct Sedimentation {
 
 struct StepInputs {
   double dt = 0;
+  // The previous step's dt, by which the force pass advances the tangential springs with the
+  // stored velocities; 0: the same as dt (it differs only between adaptive substeps).
+  double previousDt = 0;
   double gammaDot = 0;
   ContactLaw law;
   const Sedimentation* sedimentation = nullptr;  // only while preparing
@@ -40,6 +43,9 @@ struct StepRecord {
   double D_visc = 0;    // viscous dissipation, exact form
   double gap = 0;       // H at the start of the step
   double maxDisp2 = 0;  // largest squared non-affine displacement since the neighbour build
+  // Largest non-affine speed of a contact point of a free disk, |u| + R |domega| (bounded by
+  // the largest of each): what the adaptive step's displacement bound predicts from.
+  double maxSpeed = 0;
   // Inertial mode only (zero otherwise): collisional (dashpot) dissipation, the change of the
   // kinetic energy over the step, and the scheme's own term sum m |dV|^2 / (2 dt) + rotation,
   // so that P_ext = D_visc + D_cont + D_coll + kineticChange / dt + D_int exactly.
@@ -51,6 +57,10 @@ struct StepRecord {
 // The boundary part of a step, shared by the integrators: after the force pass, the wall
 // forces and velocities, the affine flow they imply, and P_ext, into `rec`.
 AffineFlow applyBoundary(State& s, Boundary* boundary, const StepInputs& in, StepRecord& rec);
+// The dt the force pass advances the stored springs by (StepInputs::previousDt).
+inline double laggedDt(const StepInputs& in) {
+  return in.previousDt > 0 ? in.previousDt : in.dt;
+}
 
 class Integrator {
  public:

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "engine/physics/adaptive_step.h"
 #include "engine/physics/lees_edwards.h"
 #include "engine/physics/lees_edwards_images.h"
 #include "engine/physics/prepare.h"
@@ -16,7 +17,18 @@ ContactPower minus(ContactPower a, const ContactPower& b) {
   a.normal -= b.normal, a.sliding -= b.sliding, a.rolling -= b.rolling;
   return a;
 }
+ContactPower scaled(ContactPower a, double factor) {
+  a.normal *= factor, a.sliding *= factor, a.rolling *= factor;
+  return a;
+}
 constexpr int64_t kPrepCheckEvery = 100;
+// Power iterations of the adaptive explicit step's stiffest mode: per step of the scene's dt
+// from the last step's mode, and from a random start.
+constexpr int kWarmModeIterations = 3;
+constexpr int kColdModeIterations = 30;
+// The adaptive step's first substep of the shear, as a share of dt: the preparation's speeds
+// say nothing of the shear's, so it measures them.
+constexpr double kFirstSubstepShare = 1e-3;
 }  // namespace
 
 int recommendedThreads(size_t grains, int available) {
@@ -142,6 +154,7 @@ void Simulation::stepPreparation() {
   in.threads = threads_;
   last_ = integrator_.step(state_, neighbors_, walls_.get(), in);
   previousValid_ = true;
+  lastDt_ = in.dt;
   maxDisp2_ = last_.maxDisp2;
   ++prepSteps_;
   if (++phaseSteps_ % kPrepCheckEvery != 0) return;
@@ -215,6 +228,7 @@ void Simulation::startShear() {
   law_ = ContactLaw{scene_.kn(), scene_.kt(), scene_.mu_p};
   rebuildNeighbors();
   countLagged_ = false;
+  lastSpeed_ = -1;  // unknown: the preparation's speeds say nothing of the shear's
   contactsLagged_ = contactsAtSample_ = ContactPower{};
   interval_ = IntervalSums{};
   lastSampleStep_ = 0;
@@ -260,41 +274,104 @@ void Simulation::stopShear() {
 }
 
 void Simulation::stepShear() {
+  // One step of the scene's dt: a single integrator step, or (adaptive_dt) equal substeps
+  // re-chosen before each, whose records enter this step's weighted by their share of dt.
+  const double dt = scene_.dt();
+  const int64_t step = state_.step;
+  const bool preshear = inPreshear();  // fixed over the step: substeps keep state_.step
+  const bool stabilityBound = scene_.adaptive_dt && !scene_.implicit();
+  double stiffness = 0;
+  StepRecord sum;
+  substeps_ = 0;
+  for (double remaining = dt; remaining > 0;) {
+    SubstepBounds bounds;
+    if (scene_.adaptive_dt) {
+      // Once per step, and again while no contact is in touch (a warm start's first substep).
+      if (stabilityBound && !(stiffness > 0)) stiffness = shearStiffestRate();
+      if (stiffness > 0) bounds.stability = scene_.adaptive_stability / stiffness;
+      if (lastSpeed_ < 0)  // no speed known yet: a short first substep measures it
+        bounds.displacement = kFirstSubstepShare * dt;
+      else if (lastSpeed_ > 0)
+        bounds.displacement = scene_.adaptive_displacement * scene_.Delta / lastSpeed_;
+    }
+    const double sub = nextSubstep(remaining, bounds);
+    remaining = sub < remaining ? remaining - sub : 0.0;
+    shearSubstep(sub, sub / dt, preshear, sum);
+    state_.step = remaining > 0 ? step : step + 1;
+    ++substeps_;
+  }
+  last_ = sum;
+  interval_.add(last_);
+  if (preshear && !inPreshear()) setTopWallDrag();  // the model's own wall from here on
+  if (state_.step >= endStep_) phase_ = Phase::Done;
+}
+
+void Simulation::shearSubstep(double dt, double weight, bool preshear, StepRecord& sum) {
   const double gd = scene_.gammaDot();
   if (neighbors_.stale(maxDisp2_, gd, state_.time)) rebuildNeighbors();
   StepInputs in;
-  in.dt = scene_.dt();
+  in.dt = dt;
+  in.previousDt = lastDt_;
   in.gammaDot = gd;
   in.law = law_;
   in.previousValid = previousValid_;
   in.threads = threads_;
-  const bool preshear = inPreshear();
   // The Lees-Edwards barostat is always on. An implicit scene's pre-shear keeps its wall with
   // the disks in the solve instead: the affine barostat is an explicit update of the whole
   // packing, unstable at large steps (dt_factor 30 overlapped 0.15 D at J = 1e-4).
   in.affineDilation = (preshear && !scene_.implicit()) || leesEdwards();
   in.pressure = kPressure;
   if (preshear || leesEdwards()) setTopWallDrag();  // follows H
+  StepRecord r;
   if (scene_.inertial()) {
     inertial_.setMaterial({scene_.density, scene_.restitution, 1.0, state_.step == 0});
-    last_ = inertial_.step(state_, neighbors_, walls_.get(), in);
+    r = inertial_.step(state_, neighbors_, walls_.get(), in);
   } else if (scene_.implicit()) {
     implicit_.setSolver({scene_.implicit_solver == ImplicitSolver::Cholesky
                              ? ImplicitSolverKind::Cholesky
                              : ImplicitSolverKind::ConjugateGradient,
                          scene_.implicit_tolerance});
-    last_ = implicit_.step(state_, neighbors_, walls_.get(), in);
+    r = implicit_.step(state_, neighbors_, walls_.get(), in);
   } else {
-    last_ = integrator_.step(state_, neighbors_, walls_.get(), in);
+    r = integrator_.step(state_, neighbors_, walls_.get(), in);
   }
   previousValid_ = true;
-  maxDisp2_ = last_.maxDisp2;
-  if (countLagged_) contactsLagged_ += last_.previousContacts;
+  lastDt_ = dt;
+  lastSpeed_ = r.maxSpeed;
+  maxDisp2_ = r.maxDisp2;
+  // The lagged contact power belongs to the substep before, weighted by its share.
+  const ContactPower lagged = scaled(r.previousContacts, lastWeight_);
+  if (countLagged_) contactsLagged_ += lagged;
   countLagged_ = true;
-  interval_.add(last_);
-  state_.strain += gd * in.dt;
-  if (preshear && !inPreshear()) setTopWallDrag();  // the model's own wall from here on
-  if (state_.step >= endStep_) phase_ = Phase::Done;
+  lastWeight_ = weight;
+  state_.strain += gd * dt;
+  if (weight == 1.0) {  // a whole step: its record as it is
+    sum = r;
+    sum.previousContacts = lagged;
+    return;
+  }
+  sum.previousContacts += lagged;
+  sum.walls.topX += weight * r.walls.topX, sum.walls.topY += weight * r.walls.topY;
+  sum.walls.bottomX += weight * r.walls.bottomX, sum.walls.bottomY += weight * r.walls.bottomY;
+  sum.P_ext += weight * r.P_ext;
+  sum.D_visc += weight * r.D_visc;
+  sum.D_int += weight * r.D_int;
+  sum.gap += weight * r.gap;
+  sum.maxDisp2 = r.maxDisp2;
+  sum.maxSpeed = std::max(sum.maxSpeed, r.maxSpeed);
+}
+
+// lambda_max of the explicit shear step over the contacts in touch, refined by a few
+// iterations from the last step's mode (a cold start takes more); the top wall's height moves
+// with the disks once the pre-shear (whose affine barostat keeps it soft) is over.
+double Simulation::shearStiffestRate() {
+  const double wallDrag = inPreshear() ? 0.0 : state_.walls.drag;
+  const bool friction = law_.friction() && neighbors_.xi.size() == neighbors_.pairs.size();
+  const bool cold =
+      shearMode_.vector.size() != 3 * state_.p.size() + 1 || shearMode_.friction != friction;
+  iterateStiffestMode(state_, neighbors_, law_, overdampedWeights(state_, law_, wallDrag),
+                      cold ? kColdModeIterations : kWarmModeIterations, shearMode_);
+  return std::max(shearMode_.lambda, shearMode_.diagonal);
 }
 
 bool Simulation::sampleDue() const {
@@ -304,9 +381,10 @@ bool Simulation::sampleDue() const {
 
 const Sample& Simulation::takeSample() {
   ContactPower exact = contactsLagged_;
-  exact += lastStepContactPower();
+  exact += scaled(lastStepContactPower(), lastWeight_);
+  // Positions go back by the last (sub)step to where the velocities belong.
   SampleInputs in{&state_,           &neighbors_, law_.kn,           law_.friction(),
-                  scene_.gammaDot(), scene_.dt(), scene_.bulk_margin};
+                  scene_.gammaDot(), lastDt_,     scene_.bulk_margin};
   in.preshear = state_.step <= preshearEndStep_ && preshearEndStep_ > 0;
   in.periodicY = leesEdwards();
   if (scene_.inertial()) in.density = scene_.density;
@@ -369,6 +447,7 @@ std::string Simulation::status() const {
       << " (done at " << 20 * scene_.Delta << ")";
   else
     m << "strain " << strain() << " / " << scene_.strain;
+  if (shearing() && scene_.adaptive_dt) m << ", " << substeps_ << " substeps per step";
   if (shearing() && scene_.implicit() && implicit_.lastSolve().iterations > 0)
     m << ", " << implicit_.lastSolve().iterations << " CG iterations per step";
   if ((phase_ == Phase::Sediment || phase_ == Phase::Relax) && prepStepsLeft_ >= 0)
@@ -457,7 +536,8 @@ void Simulation::changeParameters(const Scene& next) {
 namespace {
 // 2: Sample gained gamma_dot, Omega, D~, preshear; 3: rigid_*; 4: rigid_rotation; 5: the
 // inertial mode's Sample, StepRecord and IntervalSums fields
-constexpr uint32_t kStateFormat = 5;
+// 6: the adaptive step's last substep (dt, weight, speed) and StepRecord::maxSpeed
+constexpr uint32_t kStateFormat = 6;
 
 void putParticles(BinaryWriter& o, const Particles& p) {
   for (auto* a : {&p.x, &p.y, &p.R, &p.vx, &p.vy, &p.w, &p.theta, &p.fx, &p.fy, &p.tq}) o.put(*a);
@@ -516,6 +596,11 @@ void Simulation::save(BinaryWriter& o) const {
   o.put(endStep_);
   o.put(preshearEndStep_);
   o.put(static_cast<uint8_t>(holdGap_));
+  o.put(lastDt_);
+  o.put(lastWeight_);
+  o.put(lastSpeed_);
+  o.put(shearMode_.vector);
+  o.put(static_cast<uint8_t>(shearMode_.friction));
   o.put(samples_);
   o.put<uint64_t>(warnings_.size());
   for (const auto& w : warnings_) o.put(w);
@@ -568,6 +653,11 @@ void Simulation::load(BinaryReader& in) {
   in.get(endStep_);
   in.get(preshearEndStep_);
   holdGap_ = in.read<uint8_t>() != 0;
+  in.get(lastDt_);
+  in.get(lastWeight_);
+  in.get(lastSpeed_);
+  in.get(shearMode_.vector);
+  shearMode_.friction = in.read<uint8_t>() != 0;
   in.get(samples_);
   const uint64_t nw = in.read<uint64_t>();
   if (nw > 1000) throw CheckpointError("corrupt checkpoint warnings");

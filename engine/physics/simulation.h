@@ -19,6 +19,7 @@
 #include "engine/physics/neighbors.h"
 #include "engine/physics/observables.h"
 #include "engine/physics/state.h"
+#include "engine/physics/stiffest_mode.h"
 #include "engine/run/snapshot.h"
 #include "engine/scene/scene.h"
 
@@ -68,6 +69,9 @@ class Simulation {
   ContactPower lastStepContactPower() const { return storedContactPower(state_, neighbors_, law_); }
   double strain() const { return state_.strain; }
   double dt() const { return shearing() ? scene_.dt() : scene_.preparationDt(); }
+  // The integrator's last step: dt, or the last substep of an adaptive one.
+  double stepDt() const { return lastDt_ > 0 ? lastDt_ : dt(); }
+  int substeps() const { return substeps_; }       // of the last shear step (1 unless adaptive)
   int64_t shearSteps() const { return endStep_; }  // the shear ends after this step
   int64_t prepSteps() const { return prepSteps_; }
   double shearProgress() const;
@@ -106,6 +110,8 @@ class Simulation {
   void load(BinaryReader& in);
   void stepPreparation();
   void stepShear();
+  void shearSubstep(double dt, double weight, bool preshear, StepRecord& sum);
+  double shearStiffestRate();
   void startShear();
   void setTopWallDrag();
   void estimatePreparationLeft();
@@ -131,6 +137,11 @@ class Simulation {
   bool previousValid_ = false;  // stored velocities belong to the previous step
   bool countLagged_ = false;    // the previous step's contact power belongs to the shear
   double maxDisp2_ = 0;
+  double lastDt_ = 0;       // dt of the integrator's last step (a substep if adaptive)
+  double lastWeight_ = 1;   // its share of the scene's dt, for its lagged contact power
+  double lastSpeed_ = 0;    // its fastest contact point, for the next substep's bound; < 0: unknown
+  int substeps_ = 0;        // in the last shear step (not checkpointed: progress only)
+  StiffestMode shearMode_;  // the adaptive explicit step's warm start
   StepRecord last_;
   int64_t prepSteps_ = 0;   // all preparation steps
   int64_t phaseSteps_ = 0;  // steps in the current preparation phase

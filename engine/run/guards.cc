@@ -10,6 +10,7 @@
 #include "engine/physics/prepare.h"
 #include "engine/physics/rng.h"
 #include "engine/physics/simulation.h"
+#include "engine/physics/stiffest_mode.h"
 
 namespace shearlab {
 namespace {
@@ -180,85 +181,33 @@ std::optional<std::string> checkState(const Simulation& sim) {
 }
 
 StabilityEstimate explicitStability(const Simulation& sim, int iterations) {
-  // Linearised step: delta r' = -D^-1 K delta r with D the drags (c_d per translation,
-  // (4/3) c_d R^2 per rotation, eta_w for the top wall's height) and K the contact stiffness
-  // (k_n along n; k_t along t for rolling contacts, none for sliding ones). Power iteration
-  // on the symmetric D^-1/2 K D^-1/2; the Rayleigh quotient approaches lambda_max from below.
+  // Linearised step: delta r' = -D^-1 K delta r (physics/stiffest_mode.h).
   const State& s = sim.state();
   const Particles& p = s.p;
-  const NeighborList& nl = sim.neighbors();
   const ContactLaw& law = sim.contactLaw();
+  const NeighborList& nl = sim.neighbors();
   const bool friction = law.friction() && nl.xi.size() == nl.pairs.size();
-  const size_t n = p.size(), wall = 3 * n;
-  const auto topWall = static_cast<uint8_t>(Kind::TopWall);
-  std::vector<double> wt(n, 0.0), wr(n, 0.0);  // 1/sqrt(drag) per degree of freedom; 0: fixed
   // The inertial step (implicit drag) is stable below dt^2 K < 4 m + 2 c_d dt: the same test
   // with the drag c_d + 2 m / dt (and (4/3) c_d R^2 + 2 I / dt for rotation).
-  const double dt = sim.dt();
+  const double dt = sim.stepDt();
   const double rho = sim.shearing() && sim.scene().inertial() ? sim.scene().density : 0.0;
-  for (size_t i = 0; i < n; ++i)
+  ModeWeights w;
+  w.translation.assign(p.size(), 0.0);
+  w.rotation.assign(p.size(), 0.0);
+  for (size_t i = 0; i < p.size(); ++i)
     if (p.isFree(i)) {
-      wt[i] = 1 / std::sqrt(translationalDrag() + 2 * diskMass(rho, p.R[i]) / dt);
+      w.translation[i] = 1 / std::sqrt(translationalDrag() + 2 * diskMass(rho, p.R[i]) / dt);
       if (friction)
-        wr[i] = 1 / std::sqrt(rotationalDrag(p.R[i]) + 2 * diskMomentOfInertia(rho, p.R[i]) / dt);
+        w.rotation[i] =
+            1 / std::sqrt(rotationalDrag(p.R[i]) + 2 * diskMomentOfInertia(rho, p.R[i]) / dt);
     }
   // In the pre-shear the packing follows the wall affinely: that mode is soft by construction
   // (Simulation::setTopWallDrag), and relative to it the wall is as good as fixed.
   const bool wallMoves = (sim.shearing() && !sim.inPreshear()) || sim.phase() == Phase::Relax;
-  const double ww = wallMoves && s.walls.drag > 0 ? 1 / std::sqrt(s.walls.drag) : 0.0;
-
-  std::vector<double> v(3 * n + 1, 0.0), g(3 * n + 1, 0.0);
-  Rng rng(0x5eed5eedULL);  // fixed start: the estimate is reproducible
-  for (size_t i = 0; i < n; ++i) {
-    if (wt[i] > 0) v[3 * i] = rng.uniform(-1, 1), v[3 * i + 1] = rng.uniform(-1, 1);
-    if (wr[i] > 0) v[3 * i + 2] = rng.uniform(-1, 1);
-  }
-  if (ww > 0) v[wall] = rng.uniform(-1, 1);
-
-  StabilityEstimate out;
-  for (int it = 0; it < iterations; ++it) {
-    double norm = 0;
-    for (double x : v) norm += x * x;
-    if (!(norm > 0) || !std::isfinite(norm)) return out;  // nothing can move
-    norm = std::sqrt(norm);
-    for (double& x : v) x /= norm;
-    std::fill(g.begin(), g.end(), 0.0);
-    auto dy = [&](size_t a) { return p.kind[a] == topWall ? ww * v[wall] : wt[a] * v[3 * a + 1]; };
-    auto addFy = [&](size_t a, double f) {
-      if (p.kind[a] == topWall)
-        g[wall] += f * ww;
-      else
-        g[3 * a + 1] += f * wt[a];
-    };
-    for (size_t i = 0; i + 1 < nl.start.size(); ++i)
-      for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
-        const PairState& pk = nl.pairs[k];
-        if (!(pk.fn > 0)) continue;
-        const size_t j = static_cast<size_t>(pk.partner);
-        const double ddx = wt[j] * v[3 * j] - wt[i] * v[3 * i], ddy = dy(j) - dy(i);
-        const double dn = ddx * pk.nx + ddy * pk.ny;
-        double fx = law.kn * dn * pk.nx, fy = law.kn * dn * pk.ny;
-        if (friction && !pk.sliding) {
-          const double ds = -ddx * pk.ny + ddy * pk.nx -
-                            (p.R[j] * wr[j] * v[3 * j + 2] + p.R[i] * wr[i] * v[3 * i + 2]);
-          const double ft = law.kt * ds;
-          fx -= ft * pk.ny;
-          fy += ft * pk.nx;
-          g[3 * j + 2] -= p.R[j] * ft * wr[j];
-          g[3 * i + 2] -= p.R[i] * ft * wr[i];
-        }
-        g[3 * j] += fx * wt[j];
-        g[3 * i] -= fx * wt[i];
-        addFy(j, fy);
-        addFy(i, -fy);
-      }
-    double rayleigh = 0;
-    for (size_t k = 0; k < v.size(); ++k) rayleigh += v[k] * g[k];
-    out.dtLambda = rayleigh * sim.dt();
-    out.wallShare = v[wall] * v[wall];
-    v.swap(g);
-  }
-  return out;
+  w.wall = wallMoves && s.walls.drag > 0 ? 1 / std::sqrt(s.walls.drag) : 0.0;
+  StiffestMode mode;
+  iterateStiffestMode(s, nl, law, w, iterations, mode);
+  return {mode.lambda * dt, mode.wallShare};
 }
 
 std::optional<std::string> checkStability(const Simulation& sim) {
@@ -274,7 +223,13 @@ std::optional<std::string> checkStability(const Simulation& sim) {
   m.precision(3);
   m << "the explicit time step is unstable: dt lambda_max = " << st.dtLambda
     << " exceeds 2 (lambda_max: the stiffest mode of the contact network";
-  if (st.wallShare > 0.5) {
+  if (sc.adaptive_dt) {
+    m << ")" << where(sim)
+      << " although the adaptive step bounds it by adaptive_stability = " << sc.adaptive_stability
+      << " over the contacts in touch: contacts that form within a "
+      << "step are not in that bound, so lower adaptive_stability or dt_factor (now "
+      << sc.dt_factor << ")";
+  } else if (st.wallShare > 0.5) {
     m << ", here mostly the top wall's height)" << where(sim) << "; raise wall_drag above "
       << sc.wall_drag * st.dtLambda / 1.6 << " or lower dt_factor below "
       << stepFactor * 1.6 / st.dtLambda;

@@ -7,7 +7,7 @@ namespace shearlab {
 
 // An explicit shear refuses dt_factor above this (the schema's range before the implicit step).
 constexpr double kLargestExplicitDtFactor = 1.0;
-// An implicit scene prepares explicitly at the default step when its own is larger.
+// An implicit or adaptive scene prepares at the default step when its own is larger.
 constexpr double kImplicitPreparationDtFactor = 0.1;
 
 double Scene::dt() const {
@@ -16,7 +16,7 @@ double Scene::dt() const {
 }
 
 double Scene::preparationDt() const {
-  if (!implicit()) return contactDt();
+  if (!implicit() && !adaptive_dt) return contactDt();
   return std::min(dt_factor, kImplicitPreparationDtFactor) * kViscosity * kDragCoefficient / kn();
 }
 
@@ -83,13 +83,27 @@ std::vector<std::string> checkSceneConsistency(const Scene& s) {
     fail(
         "fields 'integrator' (\"overdamped_implicit\") and 'boundary' (\"lees_edwards\") cannot "
         "be combined yet: the implicit step is written for walls only");
-  if (!s.implicit() && s.dt_factor > kLargestExplicitDtFactor) {
+  if (!s.implicit() && !s.adaptive_dt && s.dt_factor > kLargestExplicitDtFactor) {
     std::ostringstream m;
     m << "field 'dt_factor' (" << s.dt_factor << ") must be at most " << kLargestExplicitDtFactor
-      << " with an explicit integrator (the explicit step is unstable beyond about 0.36); only "
-         "integrator \"overdamped_implicit\" takes larger steps";
+      << " with an explicit integrator (the explicit step is unstable beyond about 0.36); "
+         "integrator \"overdamped_implicit\" takes larger steps, and adaptive_dt splits a "
+         "larger one into stable substeps";
     fail(m.str());
   }
+  if (s.adaptive_dt && s.inertial())
+    fail(
+        "fields 'adaptive_dt' and 'integrator' (\"inertial\") cannot be combined yet: the "
+        "adaptive step is written for the overdamped integrators");
+  if (s.adaptive_dt && s.boundary == BoundaryKind::LeesEdwards)
+    fail(
+        "fields 'adaptive_dt' and 'boundary' (\"lees_edwards\") cannot be combined yet: the "
+        "adaptive step is tested between walls only");
+  if (!s.adaptive_dt && (s.adaptive_displacement != Scene{}.adaptive_displacement ||
+                         s.adaptive_stability != Scene{}.adaptive_stability))
+    fail(
+        "fields 'adaptive_displacement' and 'adaptive_stability' apply only with "
+        "'adaptive_dt': true");
   if (!s.implicit() && (s.implicit_solver != Scene{}.implicit_solver ||
                         s.implicit_tolerance != Scene{}.implicit_tolerance))
     fail(

@@ -37,6 +37,12 @@ struct Scene {
   // At large J the contact step would shear neighbours past each other by more than the overlap
   // scale: the shear step is capped so that gamma_dot dt <= max_affine_step * Delta.
   double max_affine_step = 0.5;
+  // Adaptive shear step (physics/adaptive_step.h): each step of dt is filled with substeps in
+  // which the fastest disk moves at most adaptive_displacement Delta D and, explicitly,
+  // dt lambda_max stays at most adaptive_stability. dt_factor is then the longest step.
+  bool adaptive_dt = false;
+  double adaptive_displacement = 0.5;
+  double adaptive_stability = 1.0;
 
   // Geometry
   double aspect = 1.0;  // L_x / H for the auto box
@@ -87,7 +93,8 @@ struct Scene {
   double gammaDot() const { return J * kPressure / kViscosity; }
   // The step set by the contact time (the shear step below the cap).
   double contactDt() const { return dt_factor * kViscosity * kDragCoefficient / kn(); }
-  // Preparation always steps explicitly: an implicit scene's larger dt_factor is not used there.
+  // Preparation always steps explicitly at a fixed step: an implicit or adaptive scene's
+  // larger dt_factor is not used there.
   double preparationDt() const;
   // The shear step: the contact step, or less where the affine cap binds (J > ~0.13 by default).
   double dt() const;

@@ -118,8 +118,9 @@ std::vector<FieldSpec> makeFields() {
       live(
           number("dt_factor", &Scene::dt_factor, "-",
                  "Time step in units of the contact time: dt = dt_factor eta0 c_d / k_n. At most 1 "
-                 "with an explicit integrator (stable below ~0.36); overdamped_implicit takes "
-                 "larger steps (preparation then steps at 0.1).",
+                 "with an explicit integrator (stable below ~0.36) unless adaptive_dt splits it "
+                 "into substeps; overdamped_implicit takes larger steps (preparation then steps "
+                 "at 0.1).",
                  0, 1000, true)),
       // Hashed when set or where the cap binds: a scene whose step it changed gets a new hash,
       // so a run made before the cap is not resumed with another step; the others keep theirs.
@@ -128,6 +129,25 @@ std::vector<FieldSpec> makeFields() {
           "Cap on the shear step: the affine displacement per step between neighbours one D "
           "apart, gamma_dot dt D, stays below this many overlap scales Delta D (binds at large J).",
           0, 100, true)))),
+      hashedWhenSet(live(boolean(
+          "adaptive_dt", &Scene::adaptive_dt,
+          "Adaptive shear step: each step of dt is filled with equal substeps, so that the fastest "
+          "disk moves at most adaptive_displacement Delta D per substep and, with the explicit "
+          "step, dt lambda_max stays at most adaptive_stability (lambda_max bounded from above "
+          "over the contacts). dt_factor is then the longest step, and may exceed 1 explicitly. "
+          "Walls only; not with the inertial mode."))),
+      hashedWhenSet(live(
+          number("adaptive_displacement", &Scene::adaptive_displacement, "Delta D",
+                 "Adaptive step: the largest non-affine displacement of a disk's contact point per "
+                 "substep, in overlap scales Delta D (predicted from the last substep's speeds).",
+                 0, 100, true))),
+      hashedWhenSet(live(number(
+          "adaptive_stability", &Scene::adaptive_stability, "-",
+          "Adaptive explicit step: dt lambda_max of a substep, lambda_max from the contacts at "
+          "the start of its step (the explicit step is unstable above 2, and contacts switching "
+          "within a step raise lambda_max by up to ~30%; at most 1 every mode decays without "
+          "overshooting).",
+          0, 1.5, true))),
       number("aspect", &Scene::aspect, "-", "Box shape L_x / H when Lx is 0.", 0.05, 20),
       number("Lx", &Scene::Lx, "D", "Periodic box width; 0 means from N and aspect.", 0, 1e6),
       choice("size_distribution", &Scene::size_distribution, {"uniform", "bidisperse"},

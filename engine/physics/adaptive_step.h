@@ -1,0 +1,27 @@
+// Adaptive shear step (scene field adaptive_dt, LF-DEM's approach): each step of the scene's dt
+// is filled with equal substeps, each no longer than two bounds, re-evaluated before every
+// substep:
+//  - displacement: the fastest free disk's non-affine displacement in one substep (predicted
+//    from the last substep's speed) stays below adaptive_displacement overlap scales Delta D;
+//  - stability (explicit step only): dt lambda_max <= adaptive_stability, lambda_max of the
+//    drag-weighted contact stiffness from a power iteration warm-started from the last step's
+//    mode (physics/stiffest_mode.h), a few iterations once per step of the scene. It
+//    approaches lambda_max from below, so the explicit limit (2) keeps a margin of 2 at the
+//    default adaptive_stability of 1; the guards check it independently.
+// Observables stay per step of the scene's dt: substeps enter its sums weighted by their length.
+#pragma once
+#include <limits>
+
+namespace shearlab {
+
+struct SubstepBounds {
+  double stability = std::numeric_limits<double>::infinity();     // longest stable substep
+  double displacement = std::numeric_limits<double>::infinity();  // longest resolved substep
+  double longest() const { return stability < displacement ? stability : displacement; }
+};
+
+// The next substep: `remaining` split into the fewest equal parts no longer than
+// bounds.longest(); the whole of it when it fits (then exactly `remaining`).
+double nextSubstep(double remaining, const SubstepBounds& bounds);
+
+}  // namespace shearlab

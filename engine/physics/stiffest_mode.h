@@ -1,0 +1,44 @@
+// The stiffest mode of the overdamped step's linearisation: lambda_max of D^-1 K, with D the
+// drags of the degrees of freedom (x, y and rotation of each free disk, the top wall's height)
+// and K the stiffness of the contacts in touch (k_n along n; k_t along t for sticking
+// contacts, none for sliding ones). Power iteration on the symmetric D^-1/2 K D^-1/2; its
+// Rayleigh quotient approaches lambda_max from below. Shared by the guards' stability check
+// (a cold start, many iterations) and the adaptive step (a warm start, a few per step).
+#pragma once
+#include <vector>
+
+#include "engine/physics/contacts.h"
+#include "engine/physics/neighbors.h"
+#include "engine/physics/state.h"
+
+namespace shearlab {
+
+struct ModeWeights {
+  // 1/sqrt(drag) per grain, for translation and rotation (0: the grain does not move that way)
+  std::vector<double> translation, rotation;
+  double wall = 0;  // 1/sqrt(drag) of the top wall's height; 0: held
+};
+
+struct StiffestMode {
+  double lambda = 0;     // Rayleigh quotient after the last iteration (<= lambda_max)
+  double wallShare = 0;  // weight of the top wall's height in the mode (0..1)
+  // The largest diagonal entry (also <= lambda_max): where a warm start has not yet found a
+  // mode that just appeared (a new contact on a small disk), this one already sees it.
+  double diagonal = 0;
+  bool friction = false;  // the mode's stiffness had tangential springs (else a cold start)
+  // The mode by grain id (3 per grain: x, y, rotation, then the wall), to warm-start the next
+  // estimate: grains are reordered at neighbour rebuilds, their ids are not.
+  std::vector<double> vector;
+};
+
+// `mode.vector` is the start (a fixed random one when its size or friction does not fit, so
+// that tangential springs appearing at the shear's start are not missed); on return it
+// holds the last iterate. The estimate is reproducible: it depends on the state and start only.
+void iterateStiffestMode(const State& s, const NeighborList& nl, const ContactLaw& law,
+                         const ModeWeights& weights, int iterations, StiffestMode& mode);
+
+// The weights of the overdamped drags: c_d per translation, (4/3) c_d R^2 per rotation when
+// the law has friction, wallDrag for the top wall (0: held).
+ModeWeights overdampedWeights(const State& s, const ContactLaw& law, double wallDrag);
+
+}  // namespace shearlab

@@ -1,0 +1,209 @@
+// The adaptive shear step (scene field adaptive_dt, physics/adaptive_step.h): its stiffness
+// bound sits above the power iteration's lambda_max, its substeps never exceed the stability
+// cap, the energy balance of each sample still closes with the substeps weighted, it agrees
+// with a fixed small step, a run restored mid-shear continues bit-identically, and the scene
+// checks that come with it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/io/binary_io.h"
+#include "engine/physics/adaptive_step.h"
+#include "engine/run/guards.h"
+#include "preset_errors.h"
+#include "test_support.h"
+
+namespace shearlab {
+namespace {
+
+Scene adaptiveScene(double dtFactor, double mu = 0.5, double J = 0.01, int64_t N = 150) {
+  Scene sc = testing::quickScene(N, mu, J, 0.6);
+  sc.adaptive_dt = true;
+  sc.dt_factor = dtFactor;
+  sc.preshear_strain = 0.1;
+  return sc;
+}
+
+// lambda_max of the explicit step's linearisation at the current state, from the guards'
+// power iteration (from below), run long.
+double powerIterationRate(const Simulation& sim) {
+  return explicitStability(sim, 300).dtLambda / sim.stepDt();
+}
+
+TEST(AdaptiveStep, SubstepsStayWellInsideTheStabilityLimit) {
+  // dt_factor 3 is 8x past the explicit limit. Every substep is chosen for dt lambda_max <=
+  // adaptive_stability from the mode at the start of its step; measured independently after
+  // each step (a long power iteration), dt lambda_max stays below 1.5 adaptive_stability
+  // (contacts that switch between sticking and sliding within a step move lambda_max by up to
+  // ~30%) and below the explicit limit 2. The run stays finite, within its overlap bound, and
+  // the step is split into several substeps.
+  for (double stability : {0.5, 1.0, 1.3}) {
+    Scene sc = adaptiveScene(3.0);
+    sc.adaptive_stability = stability;
+    sc.adaptive_displacement = 100;  // only the stability bound binds
+    Simulation sim(sc);
+    sim.finishPreparation();
+    int most = 0;
+    double worst = 0;
+    for (int k = 0; k < 60 && !sim.done(); ++k) {
+      sim.advance(20);
+      ASSERT_EQ(checkState(sim), std::nullopt);
+      worst = std::max(worst, explicitStability(sim, 100).dtLambda);
+      most = std::max(most, sim.substeps());
+    }
+    EXPECT_LT(worst, 1.5 * stability) << "adaptive_stability " << stability;
+    EXPECT_LT(worst, 2.0);
+    EXPECT_GT(worst, 0.7 * stability) << "the bound is not wasteful";
+    EXPECT_GE(most, 3) << "dt_factor 3 is split";
+  }
+}
+
+TEST(AdaptiveStep, DisplacementBoundSplitsFastSteps) {
+  // At a large J the disks move fast: a tight displacement bound takes more substeps per step
+  // than a loose one, and no substep moves a contact point much further than the bound (it is
+  // predicted from the substep before).
+  auto run = [](double displacement, double& moved) {
+    Scene sc = adaptiveScene(0.05, 0.5, 0.1);
+    sc.adaptive_displacement = displacement;
+    Simulation sim(sc);
+    sim.finishPreparation();
+    int64_t substeps = 0;
+    moved = 0;
+    for (int k = 0; k < 300; ++k) {
+      sim.advance(1);
+      substeps += sim.substeps();
+      moved = std::max(moved, sim.lastStep().maxSpeed * sim.stepDt() / sc.Delta);
+    }
+    return substeps;
+  };
+  double movedTight = 0, movedLoose = 0;
+  const int64_t tight = run(0.02, movedTight), loose = run(100, movedLoose);
+  EXPECT_EQ(loose, 301) << "a loose bound splits only the first step, which measures speeds";
+  EXPECT_GT(tight, 2 * loose);
+  EXPECT_LT(movedTight, 2 * 0.02) << "in overlap scales: tight " << movedTight << ", loose "
+                                  << movedLoose;
+  EXPECT_GT(movedLoose, movedTight);
+}
+
+TEST(AdaptiveStep, EnergyBalanceClosesWithWeightedSubsteps) {
+  // P_ext = D_visc + D_normal + D_slid + D_roll exactly for the explicit step, sample by
+  // sample: with substeps of varying length each enters its sample by its share of dt, the
+  // lagged contact power by the share of the substep it belongs to. A wrong weight leaves a
+  // residual of the order of the contact power.
+  Scene sc = adaptiveScene(2.0);
+  sc.adaptive_displacement = 0.3;
+  Simulation sim(sc);
+  sim.finishPreparation();
+  int changes = 0, last = 0;
+  while (!sim.done()) {
+    sim.step();
+    changes += sim.substeps() != last;
+    last = sim.substeps();
+    if (!sim.sampleDue()) continue;
+    const Sample& s = sim.takeSample();
+    const double scale = std::abs(s.P_ext) + std::abs(s.D_visc) + std::abs(s.D_normal) +
+                         std::abs(s.D_slid) + std::abs(s.D_roll);
+    ASSERT_NEAR((s.P_ext - s.D_visc - s.D_normal - s.D_slid - s.D_roll) / scale, 0.0, 1e-10)
+        << "strain " << s.strain;
+  }
+  EXPECT_GT(changes, 3) << "the substep count changes during the run";
+  EXPECT_NEAR(sim.strain(), sc.strain, 1e-9) << "substeps add up to whole steps";
+}
+
+TEST(AdaptiveStep, ConvergesToTheFixedSmallStep) {
+  // From the same prepared packing, over the same shear, the adaptive step's positions differ
+  // from a fixed step 10x below the explicit default by much less than the overlap scale, and
+  // the difference shrinks with adaptive_stability (a smaller substep).
+  Scene base = testing::quickScene(150, 0.5, 0.01, 1.0);  // the large-J cap does not bind
+  base.preshear_strain = 0;
+  Simulation prepared(base);
+  prepared.finishPreparation();
+  const int64_t steps = 20;  // of dt_factor 1: 2000 of dt_factor 0.01
+  Scene fine = base;
+  fine.dt_factor = 0.01;
+  Simulation reference(fine, prepared.state());
+  reference.advance(100 * steps);
+  auto separation = [&](double stability) {
+    Scene sc = base;
+    sc.adaptive_dt = true;
+    sc.dt_factor = 1.0;
+    sc.adaptive_stability = stability;
+    sc.adaptive_displacement = 100;  // only the stability bound binds
+    Simulation sim(sc, prepared.state());
+    sim.advance(steps);
+    EXPECT_NEAR(sim.strain(), reference.strain(), 1e-12);
+    return testing::largestSeparation(sim, reference);
+  };
+  const double coarse = separation(1.0), finer = separation(0.25);
+  EXPECT_LT(coarse, 0.5 * base.Delta);
+  EXPECT_GT(coarse / finer, 2.0) << "coarse " << coarse << " finer " << finer;
+}
+
+TEST(AdaptiveStep, ImplicitStepIsDisplacementLimited) {
+  // The implicit step is stable at any dt: only the displacement bound splits it, and at
+  // dt_factor 50 it does, keeping the run within its overlap bound.
+  Scene sc = adaptiveScene(50.0, 0.5, 1e-3);
+  sc.integrator = IntegratorKind::OverdampedImplicit;
+  sc.adaptive_displacement = 0.5;
+  Simulation sim(sc);
+  sim.finishPreparation();
+  int most = 0;
+  for (int k = 0; k < 40; ++k) {
+    sim.advance(1);
+    ASSERT_EQ(checkState(sim), std::nullopt) << "step " << k;
+    most = std::max(most, sim.substeps());
+  }
+  EXPECT_GT(most, 1);
+}
+
+TEST(AdaptiveStep, RestoredRunContinuesBitIdentically) {
+  // The last substep's length, weight and speed are part of the checkpoint.
+  Scene sc = adaptiveScene(2.0);
+  sc.adaptive_displacement = 0.3;
+  Simulation a(sc);
+  a.finishPreparation();
+  a.advance(150);
+  BinaryWriter out;
+  a.save(out);
+  const std::vector<char> saved = out.bytes();
+  BinaryReader in(saved.data(), saved.size());
+  std::unique_ptr<Simulation> b = Simulation::restore(sc, in, 1);
+  a.advance(150);
+  b->advance(150);
+  ASSERT_EQ(a.samples().size(), b->samples().size());
+  for (size_t k = 0; k < a.samples().size(); ++k) {
+    EXPECT_EQ(a.samples()[k].mu, b->samples()[k].mu) << k;
+    EXPECT_EQ(a.samples()[k].energy_residual, b->samples()[k].energy_residual) << k;
+  }
+  EXPECT_EQ(a.snapshot()->checksum, b->snapshot()->checksum);
+}
+
+TEST(AdaptiveStep, PreparesAtTheDefaultStep) {
+  // The adaptive step is the shear's: preparation steps at the fixed default, as the implicit
+  // scene's does, whatever the longest step dt_factor allows.
+  const Scene sc = adaptiveScene(3.0);
+  Simulation sim(sc);
+  EXPECT_DOUBLE_EQ(sim.dt(), Scene{}.dt_factor * sc.contactDt() / sc.dt_factor);
+  sim.finishPreparation();
+  EXPECT_DOUBLE_EQ(sim.dt(), sc.dt());
+}
+
+TEST(AdaptiveStep, SceneChecks) {
+  EXPECT_NE(presetErrorOf(R"({"dt_factor": 3})").find("adaptive_dt"), std::string::npos)
+      << "a large explicit dt_factor names the adaptive step";
+  EXPECT_EQ(presetErrorOf(R"({"dt_factor": 3, "adaptive_dt": true})"), "");
+  EXPECT_NE(presetErrorOf(R"({"adaptive_dt": true, "integrator": "inertial"})")
+                .find("'adaptive_dt' and 'integrator'"),
+            std::string::npos);
+  EXPECT_NE(presetErrorOf(R"({"adaptive_dt": true, "boundary": "lees_edwards"})")
+                .find("'adaptive_dt' and 'boundary'"),
+            std::string::npos);
+  EXPECT_NE(presetErrorOf(R"({"adaptive_stability": 0.5})").find("apply only with 'adaptive_dt'"),
+            std::string::npos);
+  EXPECT_NE(presetErrorOf(R"({"adaptive_dt": true, "adaptive_stability": 1.8})")
+                .find("adaptive_stability"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace shearlab
