@@ -249,7 +249,9 @@ static void printEstimateIfLong(const Scene& scene, int threads) {
   constexpr double kLongParticleSteps = 2e9;  // about a minute on one core
   // An implicit step costs ~60 explicit ones (3.9e5 particle-steps/s at dt_factor 10 against
   // 2.3e7, docs/accuracy.md): its runs count as long at 60x fewer particle-steps.
-  const double stepCost = scene.implicit() ? 60.0 : 1.0;
+  // An adaptive explicit step of dt_factor F takes about F / 0.2 substeps (dt lambda_max = 1).
+  double stepCost = scene.implicit() ? 60.0 : 1.0;
+  if (scene.adaptive_dt && !scene.implicit()) stepCost = std::max(1.0, scene.dt_factor / 0.2);
   const CostEstimate rough = estimateCost(scene, 2e7, threads);
   if (double(rough.prepSteps + rough.shearSteps) * rough.grains * stepCost < kLongParticleSteps)
     return;

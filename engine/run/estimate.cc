@@ -79,16 +79,19 @@ CostEstimate estimateCost(const Scene& s, double rateOneThread, int threads) {
 
 double measureRateOneThread(const Scene& s, double calibrationSeconds) {
   Scene small = s;
-  // An implicit step's solve takes more iterations in a larger packing: calibrate it larger.
-  small.N = std::min<int64_t>(s.N, s.implicit() ? kImplicitCalibrationDisks : kCalibrationDisks);
+  // An implicit step's solve takes more iterations in a larger packing, and an adaptive step's
+  // substeps follow the packing's stiffest mode: calibrate both larger and longer.
+  const bool variable = s.implicit() || s.adaptive_dt;
+  small.N = std::min<int64_t>(s.N, variable ? kImplicitCalibrationDisks : kCalibrationDisks);
   small.Lx = 0;        // the box follows the disks
   small.strain = 1e6;  // never ends while timed
   small.until_steady = false;
   small.schedule.clear();
   small.rigidity_every = s.rigidity_every;
-  // An implicit step's cost varies from step to step with its contact-state rounds: a longer
-  // sample (a 0.3 s one put 1,000 disks at J = 1e-4 anywhere between -30% and +20%).
-  if (s.implicit()) calibrationSeconds = std::max(calibrationSeconds, 1.0);
+  // An implicit step's cost varies from step to step with its contact-state rounds, an
+  // adaptive one's with its substeps: a longer sample (a 0.3 s one put 1,000 disks at J = 1e-4
+  // anywhere between -30% and +20%).
+  if (variable) calibrationSeconds = std::max(calibrationSeconds, 1.0);
   Simulation sim(small, 1);
   sim.finishPreparation();
   using Clock = std::chrono::steady_clock;

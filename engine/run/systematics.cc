@@ -75,7 +75,12 @@ std::string describeSystematics(const Scene& s) {
     std::snprintf(buf, sizeof buf, "; N %lld: phi %s, mu %s against 4,000 disks", (long long)s.N,
                   signedNumber(n.phi, "%.4f").c_str(), signedNumber(n.mu, "%.3f").c_str());
   m += buf;
-  if (s.implicit())
+  if (s.adaptive_dt)
+    std::snprintf(buf, sizeof buf,
+                  "; adaptive step (dt_factor %g the longest): see docs/accuracy.md \"The "
+                  "adaptive step\"",
+                  s.dt_factor);
+  else if (s.implicit())
     std::snprintf(buf, sizeof buf,
                   "; dt_factor %g (implicit): see docs/accuracy.md \"The implicit step\"",
                   s.dt_factor);
