@@ -51,7 +51,16 @@ const char* phaseName(Phase p) {
 }
 
 Simulation::Simulation(const Scene& scene, int threads, RestoreTag)
-    : scene_(scene), threads_(std::max(1, threads)) {}
+    : scene_(scene), threads_(std::max(1, threads)) {
+  setImplicitSolver();
+}
+
+void Simulation::setImplicitSolver() {
+  implicit_.setSolver({scene_.implicit_solver == ImplicitSolver::Cholesky
+                           ? ImplicitSolverKind::Cholesky
+                           : ImplicitSolverKind::ConjugateGradient,
+                       scene_.implicit_tolerance});
+}
 
 Simulation::Simulation(const Scene& scene, int threads) : Simulation(scene, threads, RestoreTag{}) {
   checkBuildable(scene_);
@@ -327,10 +336,6 @@ void Simulation::shearSubstep(double dt, double weight, bool preshear, StepRecor
     inertial_.setMaterial({scene_.density, scene_.restitution, 1.0, state_.step == 0});
     r = inertial_.step(state_, neighbors_, walls_.get(), in);
   } else if (scene_.implicit()) {
-    implicit_.setSolver({scene_.implicit_solver == ImplicitSolver::Cholesky
-                             ? ImplicitSolverKind::Cholesky
-                             : ImplicitSolverKind::ConjugateGradient,
-                         scene_.implicit_tolerance});
     r = implicit_.step(state_, neighbors_, walls_.get(), in);
   } else {
     r = integrator_.step(state_, neighbors_, walls_.get(), in);
@@ -517,6 +522,7 @@ void Simulation::changeParameters(const Scene& next) {
   const double sampled = samples_.empty() ? 0.0 : samples_.back().strain;
   const double remaining = next.strain - sampled;
   scene_ = next;
+  setImplicitSolver();
   if (walls_) setTopWallDrag();
   if (phase_ == Phase::Shear || phase_ == Phase::Done) {
     law_ = ContactLaw{scene_.kn(), scene_.kt(), scene_.mu_p};

@@ -114,6 +114,7 @@ class Simulation {
   double shearStiffestRate();
   void startShear();
   void setTopWallDrag();
+  void setImplicitSolver();  // from the scene: at construction and when it changes
   void estimatePreparationLeft();
   void rebuildNeighbors();
   double maxFreeSpeed() const;
