@@ -24,12 +24,6 @@ Scene adaptiveScene(double dtFactor, double mu = 0.5, double J = 0.01, int64_t N
   return sc;
 }
 
-// lambda_max of the explicit step's linearisation at the current state, from the guards'
-// power iteration (from below), run long.
-double powerIterationRate(const Simulation& sim) {
-  return explicitStability(sim, 300).dtLambda / sim.stepDt();
-}
-
 TEST(AdaptiveStep, SubstepsStayWellInsideTheStabilityLimit) {
   // dt_factor 3 is 8x past the explicit limit. Every substep is chosen for dt lambda_max <=
   // adaptive_stability from the mode at the start of its step; measured independently after
@@ -108,6 +102,34 @@ TEST(AdaptiveStep, EnergyBalanceClosesWithWeightedSubsteps) {
   }
   EXPECT_GT(changes, 3) << "the substep count changes during the run";
   EXPECT_NEAR(sim.strain(), sc.strain, 1e-9) << "substeps add up to whole steps";
+}
+
+TEST(AdaptiveStep, LeesEdwardsBoxClosesItsBalanceAndStaysStable) {
+  // The bulk box: its barostat and sheared images advance by each substep like the walls do;
+  // the sample balance closes and the substeps stay inside the stability limit.
+  Scene sc = adaptiveScene(2.0, 0.5, 0.05);
+  sc.boundary = BoundaryKind::LeesEdwards;
+  sc.preshear_strain = 0.2;
+  Simulation sim(sc);
+  sim.finishPreparation();
+  int samples = 0, most = 0;
+  double worst = 0;
+  while (!sim.done()) {
+    sim.step();
+    most = std::max(most, sim.substeps());
+    if (!sim.sampleDue()) continue;
+    const Sample& s = sim.takeSample();
+    ++samples;
+    ASSERT_EQ(checkState(sim), std::nullopt);
+    worst = std::max(worst, explicitStability(sim, 100).dtLambda);
+    const double scale = std::abs(s.P_ext) + std::abs(s.D_visc) + std::abs(s.D_normal) +
+                         std::abs(s.D_slid) + std::abs(s.D_roll);
+    ASSERT_NEAR((s.P_ext - s.D_visc - s.D_normal - s.D_slid - s.D_roll) / scale, 0.0, 1e-10)
+        << "strain " << s.strain;
+  }
+  EXPECT_GT(samples, 5);
+  EXPECT_GT(most, 3);
+  EXPECT_LT(worst, 1.5 * sc.adaptive_stability);
 }
 
 TEST(AdaptiveStep, ConvergesToTheFixedSmallStep) {
@@ -195,9 +217,7 @@ TEST(AdaptiveStep, SceneChecks) {
   EXPECT_NE(presetErrorOf(R"({"adaptive_dt": true, "integrator": "inertial"})")
                 .find("'adaptive_dt' and 'integrator'"),
             std::string::npos);
-  EXPECT_NE(presetErrorOf(R"({"adaptive_dt": true, "boundary": "lees_edwards"})")
-                .find("'adaptive_dt' and 'boundary'"),
-            std::string::npos);
+  EXPECT_EQ(presetErrorOf(R"({"adaptive_dt": true, "boundary": "lees_edwards"})"), "");
   EXPECT_NE(presetErrorOf(R"({"adaptive_stability": 0.5})").find("apply only with 'adaptive_dt'"),
             std::string::npos);
   EXPECT_NE(presetErrorOf(R"({"adaptive_dt": true, "adaptive_stability": 1.8})")

@@ -95,10 +95,6 @@ std::vector<std::string> checkSceneConsistency(const Scene& s) {
     fail(
         "fields 'adaptive_dt' and 'integrator' (\"inertial\") cannot be combined yet: the "
         "adaptive step is written for the overdamped integrators");
-  if (s.adaptive_dt && s.boundary == BoundaryKind::LeesEdwards)
-    fail(
-        "fields 'adaptive_dt' and 'boundary' (\"lees_edwards\") cannot be combined yet: the "
-        "adaptive step is tested between walls only");
   if (!s.adaptive_dt && (s.adaptive_displacement != Scene{}.adaptive_displacement ||
                          s.adaptive_stability != Scene{}.adaptive_stability))
     fail(

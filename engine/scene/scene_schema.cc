@@ -135,7 +135,7 @@ std::vector<FieldSpec> makeFields() {
           "disk moves at most adaptive_displacement Delta D per substep and, with the explicit "
           "step, dt lambda_max stays at most adaptive_stability (lambda_max bounded from above "
           "over the contacts). dt_factor is then the longest step, and may exceed 1 explicitly. "
-          "Walls only; not with the inertial mode."))),
+          "Not with the inertial mode."))),
       hashedWhenSet(live(
           number("adaptive_displacement", &Scene::adaptive_displacement, "Delta D",
                  "Adaptive step: the largest non-affine displacement of a disk's contact point per "
