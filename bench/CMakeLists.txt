@@ -11,3 +11,6 @@ target_link_libraries(shearlab_modules PRIVATE shearlab_engine)
 
 add_executable(shearlab_implicit_solver implicit_solver.cc)
 target_link_libraries(shearlab_implicit_solver PRIVATE shearlab_io)
+
+add_executable(shearlab_adaptive_step adaptive_step.cc)
+target_link_libraries(shearlab_adaptive_step PRIVATE shearlab_run)
