@@ -48,7 +48,7 @@ def strict(x):
 
 def knob_of(row):
     """The one knob this point moves away from the defaults (None for the base point)."""
-    if row.get("integrator", "") not in ("", DEFAULTS["integrator"]):
+    if row.get("integrator", "") not in ("", DEFAULTS["integrator"]) or adaptive(row):
         return "integrator"
     for k in ("dt_factor", "Delta", "N", "strain", "seed"):
         v = row.get(k, "")
@@ -57,11 +57,28 @@ def knob_of(row):
     return None
 
 
+def adaptive(row):
+    return str(row.get("adaptive_dt", "")).lower() in ("true", "1")
+
+
+def per_step(row):
+    """An adaptive run counts steps of dt, not the substeps inside them."""
+    return " (steps of dt)" if adaptive(row) else ""
+
+
 def setting(row, knob):
     if knob == "integrator":
-        if row.get("integrator", "") in ("", DEFAULTS["integrator"]):
-            return DEFAULTS["integrator"]
-        return f"inertial, rho = {row.get('density', '?')}"
+        kind = row.get("integrator", "") or DEFAULTS["integrator"]
+        if kind == "inertial":
+            return f"inertial, rho = {row.get('density', '?')}"
+        name = {"overdamped_explicit": "explicit", "overdamped_implicit": "implicit"}.get(kind, kind)
+        if not adaptive(row):
+            return DEFAULTS["integrator"] if kind == DEFAULTS["integrator"] else \
+                f"{name}, dt_factor {row.get('dt_factor', '') or DEFAULTS['dt_factor']}"
+        bound = (f"displacement {row.get('adaptive_displacement', '') or 0.5}"
+                 if kind == "overdamped_implicit" else
+                 f"dt lambda_max <= {row.get('adaptive_stability', '') or 1}")
+        return f"{name} adaptive, dt_factor {row.get('dt_factor', '')} the longest, {bound}"
     v = row.get(knob, "")
     return v if v != "" else str(DEFAULTS[knob])
 
@@ -126,7 +143,7 @@ def main(argv):
 
             lines.append(f"| {knob} | {entry['setting']} | {entry['steady']} | {cell('mu', 3)} | {cell('phi', 4)} | "
                          f"{cell('L', 2)} | {cell('chi', 3)} | {dev('mu')} | {dev('phi')} | "
-                         f"{entry['wall_seconds']:.0f} | {entry['particle_steps_per_s']:.3g} |")
+                         f"{entry['wall_seconds']:.0f} | {entry['particle_steps_per_s']:.3g}{per_step(r)} |")
     open(os.path.join(out, "accuracy.md"), "w").write("\n".join(lines) + "\n")
     json.dump(strict(result), open(os.path.join(out, "accuracy.json"), "w"), indent=1, allow_nan=False)
 
