@@ -1,8 +1,7 @@
-// The adaptive shear step (scene field adaptive_dt, physics/adaptive_step.h): its stiffness
-// bound sits above the power iteration's lambda_max, its substeps never exceed the stability
-// cap, the energy balance of each sample still closes with the substeps weighted, it agrees
-// with a fixed small step, a run restored mid-shear continues bit-identically, and the scene
-// checks that come with it.
+// The adaptive shear step (scene field adaptive_dt, physics/adaptive_step.h): the split of a
+// step, substeps well inside the explicit stability limit, the displacement bound, the energy
+// balance of each sample with the substeps weighted, the Lees-Edwards box, convergence to a
+// fixed small step, the implicit step, a run restored mid-shear, and the scene checks.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -20,8 +19,27 @@ Scene adaptiveScene(double dtFactor, double mu = 0.5, double J = 0.01, int64_t N
   Scene sc = testing::quickScene(N, mu, J, 0.6);
   sc.adaptive_dt = true;
   sc.dt_factor = dtFactor;
+  sc.max_affine_step = 100;  // the step is dt_factor's, not the large-J cap's
   sc.preshear_strain = 0.1;
   return sc;
+}
+
+TEST(AdaptiveStep, SplitsIntoTheFewestEqualPartsWithinItsBudget) {
+  SubstepBounds b;
+  EXPECT_EQ(nextSubstep(1.0, b, 100), 1.0) << "no bound: the whole step";
+  b.stability = 0.3;
+  EXPECT_DOUBLE_EQ(nextSubstep(1.0, b, 100), 0.25) << "4 parts of at most 0.3";
+  b.displacement = 0.1;
+  EXPECT_DOUBLE_EQ(nextSubstep(1.0, b, 100), 0.1) << "the tighter bound";
+  EXPECT_DOUBLE_EQ(nextSubstep(1.0, b, 4), 0.25) << "no more parts than the budget";
+  EXPECT_EQ(nextSubstep(1.0, b, 1), 1.0) << "no budget left: what remains";
+  b.displacement = 0;
+  EXPECT_DOUBLE_EQ(nextSubstep(1.0, b, 1000), 1e-3) << "a collapsed bound takes the budget";
+  b.displacement = NAN;
+  EXPECT_EQ(nextSubstep(1.0, b, 100), 1.0) << "a NaN bound is no bound (the guards judge)";
+  b = SubstepBounds{};
+  b.stability = 2.0;
+  EXPECT_EQ(nextSubstep(1.0, b, 100), 1.0) << "it fits";
 }
 
 TEST(AdaptiveStep, SubstepsStayWellInsideTheStabilityLimit) {
@@ -66,7 +84,7 @@ TEST(AdaptiveStep, DisplacementBoundSplitsFastSteps) {
     for (int k = 0; k < 300; ++k) {
       sim.advance(1);
       substeps += sim.substeps();
-      moved = std::max(moved, sim.lastStep().maxSpeed * sim.stepDt() / sc.Delta);
+      moved = std::max(moved, sim.lastStep().maxMove / sc.Delta);
     }
     return substeps;
   };
@@ -101,7 +119,8 @@ TEST(AdaptiveStep, EnergyBalanceClosesWithWeightedSubsteps) {
         << "strain " << s.strain;
   }
   EXPECT_GT(changes, 3) << "the substep count changes during the run";
-  EXPECT_NEAR(sim.strain(), sc.strain, 1e-9) << "substeps add up to whole steps";
+  EXPECT_NEAR(sim.strain(), double(sim.shearSteps()) * sc.gammaDot() * sc.dt(), 1e-9)
+      << "substeps add up to whole steps";
 }
 
 TEST(AdaptiveStep, LeesEdwardsBoxClosesItsBalanceAndStaysStable) {
@@ -169,13 +188,14 @@ TEST(AdaptiveStep, ImplicitStepIsDisplacementLimited) {
   sc.adaptive_displacement = 0.5;
   Simulation sim(sc);
   sim.finishPreparation();
+  sim.advance(1);  // its first substep (1e-3 dt) measures the speeds: split whatever the bound
   int most = 0;
   for (int k = 0; k < 40; ++k) {
     sim.advance(1);
     ASSERT_EQ(checkState(sim), std::nullopt) << "step " << k;
     most = std::max(most, sim.substeps());
   }
-  EXPECT_GT(most, 1);
+  EXPECT_GT(most, 1) << "the displacement bound splits later steps too";
 }
 
 TEST(AdaptiveStep, RestoredRunContinuesBitIdentically) {
@@ -205,9 +225,11 @@ TEST(AdaptiveStep, PreparesAtTheDefaultStep) {
   // scene's does, whatever the longest step dt_factor allows.
   const Scene sc = adaptiveScene(3.0);
   Simulation sim(sc);
-  EXPECT_DOUBLE_EQ(sim.dt(), Scene{}.dt_factor * sc.contactDt() / sc.dt_factor);
+  const double defaultStep = 0.1 * kViscosity * kDragCoefficient / sc.kn();
+  EXPECT_DOUBLE_EQ(sim.dt(), defaultStep);
   sim.finishPreparation();
-  EXPECT_DOUBLE_EQ(sim.dt(), sc.dt());
+  EXPECT_GT(sim.prepSteps(), 0);
+  EXPECT_DOUBLE_EQ(sim.stepDt(), defaultStep) << "the integrator's last preparation step";
 }
 
 TEST(AdaptiveStep, SceneChecks) {

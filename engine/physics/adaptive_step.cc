@@ -5,10 +5,10 @@
 
 namespace shearlab {
 
-double nextSubstep(double remaining, const SubstepBounds& bounds) {
+double nextSubstep(double remaining, const SubstepBounds& bounds, double maxParts) {
   const double longest = bounds.longest();
-  if (!(longest < remaining)) return remaining;
-  const double parts = std::ceil(remaining / longest);
+  if (!(longest < remaining) || !(maxParts > 1)) return remaining;  // fits, NaN, or no budget
+  const double parts = longest > 0 ? std::min(std::ceil(remaining / longest), maxParts) : maxParts;
   return remaining / parts;
 }
 

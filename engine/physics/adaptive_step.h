@@ -17,11 +17,20 @@ namespace shearlab {
 struct SubstepBounds {
   double stability = std::numeric_limits<double>::infinity();     // longest stable substep
   double displacement = std::numeric_limits<double>::infinity();  // longest resolved substep
-  double longest() const { return stability < displacement ? stability : displacement; }
+  double longest() const {  // NaN when either is (then no bound applies)
+    return stability != stability || displacement != displacement
+               ? stability + displacement
+               : (stability < displacement ? stability : displacement);
+  }
 };
 
 // The next substep: `remaining` split into the fewest equal parts no longer than
-// bounds.longest(); the whole of it when it fits (then exactly `remaining`).
-double nextSubstep(double remaining, const SubstepBounds& bounds);
+// bounds.longest(), but into no more than `maxParts`; the whole of it when it fits (then
+// exactly `remaining`). A NaN bound is no bound; a zero one asks for maxParts parts.
+double nextSubstep(double remaining, const SubstepBounds& bounds, double maxParts);
+
+// Substeps one step may take: a bound that collapses (a speed that overflows in a run going
+// bad) cannot hang the step; the last substep takes what remains and the guards judge it.
+inline constexpr int kMaxSubstepsPerStep = 100000;
 
 }  // namespace shearlab

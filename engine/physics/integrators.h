@@ -20,7 +20,9 @@ struct Sedimentation {
 struct StepInputs {
   double dt = 0;
   // The previous step's dt, by which the force pass advances the tangential springs with the
-  // stored velocities; 0: the same as dt (it differs only between adaptive substeps).
+  // stored velocities (those velocities moved the disks over it); 0: the same as dt. It
+  // differs between adaptive substeps, at the shear's first step when the preparation stepped
+  // at another dt (implicit scenes, the large-J cap), and after an edit that changes dt.
   double previousDt = 0;
   double gammaDot = 0;
   ContactLaw law;
@@ -46,6 +48,7 @@ struct StepRecord {
   // Largest non-affine speed of a contact point of a free disk, |u| + R |domega| (bounded by
   // the largest of each): what the adaptive step's displacement bound predicts from.
   double maxSpeed = 0;
+  double maxMove = 0;  // maxSpeed dt: of one substep, the largest over an adaptive step's
   // Inertial mode only (zero otherwise): collisional (dashpot) dissipation, the change of the
   // kinetic energy over the step, and the scheme's own term sum m |dV|^2 / (2 dt) + rotation,
   // so that P_ext = D_visc + D_cont + D_coll + kineticChange / dt + D_int exactly.

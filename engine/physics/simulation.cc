@@ -303,7 +303,7 @@ void Simulation::stepShear() {
       else if (lastSpeed_ > 0)
         bounds.displacement = scene_.adaptive_displacement * scene_.Delta / lastSpeed_;
     }
-    const double sub = nextSubstep(remaining, bounds);
+    const double sub = nextSubstep(remaining, bounds, kMaxSubstepsPerStep - substeps_);
     remaining = sub < remaining ? remaining - sub : 0.0;
     shearSubstep(sub, sub / dt, preshear, sum);
     state_.step = remaining > 0 ? step : step + 1;
@@ -343,6 +343,7 @@ void Simulation::shearSubstep(double dt, double weight, bool preshear, StepRecor
   previousValid_ = true;
   lastDt_ = dt;
   lastSpeed_ = r.maxSpeed;
+  r.maxMove = r.maxSpeed * dt;
   maxDisp2_ = r.maxDisp2;
   // The lagged contact power belongs to the substep before, weighted by its share.
   const ContactPower lagged = scaled(r.previousContacts, lastWeight_);
@@ -364,6 +365,7 @@ void Simulation::shearSubstep(double dt, double weight, bool preshear, StepRecor
   sum.gap += weight * r.gap;
   sum.maxDisp2 = r.maxDisp2;
   sum.maxSpeed = std::max(sum.maxSpeed, r.maxSpeed);
+  sum.maxMove = std::max(sum.maxMove, r.maxMove);
 }
 
 // lambda_max of the explicit shear step over the contacts in touch, refined by a few
@@ -371,11 +373,8 @@ void Simulation::shearSubstep(double dt, double weight, bool preshear, StepRecor
 // with the disks once the pre-shear (whose affine barostat keeps it soft) is over.
 double Simulation::shearStiffestRate() {
   const double wallDrag = inPreshear() ? 0.0 : state_.walls.drag;
-  const bool friction = law_.friction() && neighbors_.xi.size() == neighbors_.pairs.size();
-  const bool cold =
-      shearMode_.vector.size() != 3 * state_.p.size() + 1 || shearMode_.friction != friction;
   iterateStiffestMode(state_, neighbors_, law_, overdampedWeights(state_, law_, wallDrag),
-                      cold ? kColdModeIterations : kWarmModeIterations, shearMode_);
+                      kWarmModeIterations, kColdModeIterations, shearMode_);
   return std::max(shearMode_.lambda, shearMode_.diagonal);
 }
 
@@ -523,6 +522,7 @@ void Simulation::changeParameters(const Scene& next) {
   const double remaining = next.strain - sampled;
   scene_ = next;
   setImplicitSolver();
+  if (shearing()) lastSpeed_ = -1;  // the edit may change the flow: the next substep measures it
   if (walls_) setTopWallDrag();
   if (phase_ == Phase::Shear || phase_ == Phase::Done) {
     law_ = ContactLaw{scene_.kn(), scene_.kt(), scene_.mu_p};
@@ -542,8 +542,9 @@ void Simulation::changeParameters(const Scene& next) {
 namespace {
 // 2: Sample gained gamma_dot, Omega, D~, preshear; 3: rigid_*; 4: rigid_rotation; 5: the
 // inertial mode's Sample, StepRecord and IntervalSums fields
-// 6: the adaptive step's last substep (dt, weight, speed) and StepRecord::maxSpeed
-constexpr uint32_t kStateFormat = 6;
+// 6: the adaptive step's last substep (dt, weight, speed) and StepRecord::maxSpeed;
+// 7: StepRecord::maxMove
+constexpr uint32_t kStateFormat = 7;
 
 void putParticles(BinaryWriter& o, const Particles& p) {
   for (auto* a : {&p.x, &p.y, &p.R, &p.vx, &p.vy, &p.w, &p.theta, &p.fx, &p.fy, &p.tq}) o.put(*a);

@@ -54,7 +54,8 @@ ModeWeights overdampedWeights(const State& s, const ContactLaw& law, double wall
 }
 
 void iterateStiffestMode(const State& s, const NeighborList& nl, const ContactLaw& law,
-                         const ModeWeights& weights, int iterations, StiffestMode& mode) {
+                         const ModeWeights& weights, int warmIterations, int coldIterations,
+                         StiffestMode& mode) {
   const Particles& p = s.p;
   const bool friction = law.friction() && nl.xi.size() == nl.pairs.size();
   const size_t n = p.size(), wall = 3 * n;
@@ -69,22 +70,25 @@ void iterateStiffestMode(const State& s, const NeighborList& nl, const ContactLa
     for (size_t i = 0; i < n; ++i)
       for (size_t c = 0; c < 3; ++c) v[3 * i + c] = mode.vector[3 * p.id[i] + c];
     v[wall] = mode.vector[wall];
+    // A warm start from an earlier state may carry weight on degrees of freedom held now.
+    for (size_t i = 0; i < n; ++i) {
+      if (!(wt[i] > 0)) v[3 * i] = v[3 * i + 1] = 0;
+      if (!(wr[i] > 0)) v[3 * i + 2] = 0;
+    }
+    if (!(ww > 0)) v[wall] = 0;
     for (double x : v) warm += x * x;
   }
+  int iterations = warmIterations;
   if (!(warm > 0) || !std::isfinite(warm)) {  // none, or one of a state without contacts
-    Rng rng(0x5eed5eedULL);                   // fixed start: the estimate is reproducible
+    iterations = coldIterations;
+    std::fill(v.begin(), v.end(), 0.0);
+    Rng rng(0x5eed5eedULL);  // fixed start: the estimate is reproducible
     for (size_t i = 0; i < n; ++i) {
       if (wt[i] > 0) v[3 * i] = rng.uniform(-1, 1), v[3 * i + 1] = rng.uniform(-1, 1);
       if (wr[i] > 0) v[3 * i + 2] = rng.uniform(-1, 1);
     }
     if (ww > 0) v[wall] = rng.uniform(-1, 1);
   }
-  // A warm start from an earlier state may carry weight on degrees of freedom held now.
-  for (size_t i = 0; i < n; ++i) {
-    if (!(wt[i] > 0)) v[3 * i] = v[3 * i + 1] = 0;
-    if (!(wr[i] > 0)) v[3 * i + 2] = 0;
-  }
-  if (!(ww > 0)) v[wall] = 0;
 
   mode.lambda = 0;
   mode.wallShare = 0;

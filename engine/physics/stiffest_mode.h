@@ -31,11 +31,13 @@ struct StiffestMode {
   std::vector<double> vector;
 };
 
-// `mode.vector` is the start (a fixed random one when its size or friction does not fit, so
-// that tangential springs appearing at the shear's start are not missed); on return it
+// `mode.vector` is the start, refined by `warmIterations`; a fixed random start, refined by
+// `coldIterations`, replaces it when its size or friction does not fit (tangential springs
+// appearing at the shear's start) or it is zero (a state without contacts). On return it
 // holds the last iterate. The estimate is reproducible: it depends on the state and start only.
 void iterateStiffestMode(const State& s, const NeighborList& nl, const ContactLaw& law,
-                         const ModeWeights& weights, int iterations, StiffestMode& mode);
+                         const ModeWeights& weights, int warmIterations, int coldIterations,
+                         StiffestMode& mode);
 
 // The weights of the overdamped drags: c_d per translation, (4/3) c_d R^2 per rotation when
 // the law has friction, wallDrag for the top wall (0: held).

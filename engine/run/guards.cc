@@ -8,7 +8,6 @@
 #include "engine/physics/drag.h"
 #include "engine/physics/inertia.h"
 #include "engine/physics/prepare.h"
-#include "engine/physics/rng.h"
 #include "engine/physics/simulation.h"
 #include "engine/physics/stiffest_mode.h"
 
@@ -206,7 +205,7 @@ StabilityEstimate explicitStability(const Simulation& sim, int iterations) {
   const bool wallMoves = (sim.shearing() && !sim.inPreshear()) || sim.phase() == Phase::Relax;
   w.wall = wallMoves && s.walls.drag > 0 ? 1 / std::sqrt(s.walls.drag) : 0.0;
   StiffestMode mode;
-  iterateStiffestMode(s, nl, law, w, iterations, mode);
+  iterateStiffestMode(s, nl, law, w, iterations, iterations, mode);
   return {mode.lambda * dt, mode.wallShare};
 }
 
