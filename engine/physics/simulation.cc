@@ -373,7 +373,7 @@ void Simulation::shearSubstep(double dt, double weight, bool preshear, StepRecor
 // with the disks once the pre-shear (whose affine barostat keeps it soft) is over.
 double Simulation::shearStiffestRate() {
   const double wallDrag = inPreshear() ? 0.0 : state_.walls.drag;
-  iterateStiffestMode(state_, neighbors_, law_, overdampedWeights(state_, law_, wallDrag),
+  iterateStiffestMode(state_, neighbors_, law_, dragWeights(state_, law_.friction(), wallDrag),
                       kWarmModeIterations, kColdModeIterations, shearMode_);
   return std::max(shearMode_.lambda, shearMode_.diagonal);
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/physics/drag.h"
+#include "engine/physics/inertia.h"
 #include "engine/physics/rng.h"
 
 namespace shearlab {
@@ -39,15 +40,17 @@ double largestDiagonal(const State& s, const NeighborList& nl, const ContactLaw&
 }
 }  // namespace
 
-ModeWeights overdampedWeights(const State& s, const ContactLaw& law, double wallDrag) {
+ModeWeights dragWeights(const State& s, bool rotation, double wallDrag, double rho, double dt) {
   const Particles& p = s.p;
   ModeWeights w;
   w.translation.assign(p.size(), 0.0);
   w.rotation.assign(p.size(), 0.0);
   for (size_t i = 0; i < p.size(); ++i)
     if (p.isFree(i)) {
-      w.translation[i] = 1 / std::sqrt(translationalDrag());
-      if (law.friction()) w.rotation[i] = 1 / std::sqrt(rotationalDrag(p.R[i]));
+      w.translation[i] = 1 / std::sqrt(translationalDrag() + 2 * diskMass(rho, p.R[i]) / dt);
+      if (rotation)
+        w.rotation[i] =
+            1 / std::sqrt(rotationalDrag(p.R[i]) + 2 * diskMomentOfInertia(rho, p.R[i]) / dt);
     }
   w.wall = wallDrag > 0 ? 1 / std::sqrt(wallDrag) : 0.0;
   return w;

@@ -39,8 +39,11 @@ void iterateStiffestMode(const State& s, const NeighborList& nl, const ContactLa
                          const ModeWeights& weights, int warmIterations, int coldIterations,
                          StiffestMode& mode);
 
-// The weights of the overdamped drags: c_d per translation, (4/3) c_d R^2 per rotation when
-// the law has friction, wallDrag for the top wall (0: held).
-ModeWeights overdampedWeights(const State& s, const ContactLaw& law, double wallDrag);
+// The weights of the drags: c_d per translation, (4/3) c_d R^2 per rotation when disks
+// rotate, wallDrag for the top wall (0: held). With disks of density rho > 0 (the inertial
+// step, implicit drag, stable below dt^2 K < 4 m + 2 c_d dt) each drag gains 2 m / dt
+// (2 I / dt for rotation); rho = 0 is the overdamped step.
+ModeWeights dragWeights(const State& s, bool rotation, double wallDrag, double rho = 0,
+                        double dt = 1);
 
 }  // namespace shearlab

@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "engine/physics/drag.h"
-#include "engine/physics/inertia.h"
 #include "engine/physics/prepare.h"
 #include "engine/physics/simulation.h"
 #include "engine/physics/stiffest_mode.h"
@@ -182,28 +181,15 @@ std::optional<std::string> checkState(const Simulation& sim) {
 StabilityEstimate explicitStability(const Simulation& sim, int iterations) {
   // Linearised step: delta r' = -D^-1 K delta r (physics/stiffest_mode.h).
   const State& s = sim.state();
-  const Particles& p = s.p;
   const ContactLaw& law = sim.contactLaw();
   const NeighborList& nl = sim.neighbors();
-  const bool friction = law.friction() && nl.xi.size() == nl.pairs.size();
-  // The inertial step (implicit drag) is stable below dt^2 K < 4 m + 2 c_d dt: the same test
-  // with the drag c_d + 2 m / dt (and (4/3) c_d R^2 + 2 I / dt for rotation).
   const double dt = sim.stepDt();
   const double rho = sim.shearing() && sim.scene().inertial() ? sim.scene().density : 0.0;
-  ModeWeights w;
-  w.translation.assign(p.size(), 0.0);
-  w.rotation.assign(p.size(), 0.0);
-  for (size_t i = 0; i < p.size(); ++i)
-    if (p.isFree(i)) {
-      w.translation[i] = 1 / std::sqrt(translationalDrag() + 2 * diskMass(rho, p.R[i]) / dt);
-      if (friction)
-        w.rotation[i] =
-            1 / std::sqrt(rotationalDrag(p.R[i]) + 2 * diskMomentOfInertia(rho, p.R[i]) / dt);
-    }
   // In the pre-shear the packing follows the wall affinely: that mode is soft by construction
   // (Simulation::setTopWallDrag), and relative to it the wall is as good as fixed.
   const bool wallMoves = (sim.shearing() && !sim.inPreshear()) || sim.phase() == Phase::Relax;
-  w.wall = wallMoves && s.walls.drag > 0 ? 1 / std::sqrt(s.walls.drag) : 0.0;
+  const bool friction = law.friction() && nl.xi.size() == nl.pairs.size();
+  const ModeWeights w = dragWeights(s, friction, wallMoves ? s.walls.drag : 0.0, rho, dt);
   StiffestMode mode;
   iterateStiffestMode(s, nl, law, w, iterations, iterations, mode);
   return {mode.lambda * dt, mode.wallShare};
