@@ -1,16 +1,17 @@
 // What the adaptive step costs against the fixed one in the same process, in a steady state:
 // a finished run (its folder, copied aside) continues for STEPS steps with the given edits
 // (e.g. adaptive_dt=false dt_factor=0.1, or adaptive_stability=1.3), and prints the wall time
-// per unit strain, the substeps per step and their length in contact times.
+// per unit strain, the substeps per step and their length in contact times; for the implicit
+// step also its solves, CG iterations and unsettled contacts per substep.
 // docs/accuracy.md "The adaptive step" quotes it:
 //   build/bench/shearlab_adaptive_step RUN_DIR STEPS [key=value...]
+#include <unistd.h>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
-#include <unistd.h>
 
 #include "engine/run/run.h"
 
@@ -36,12 +37,14 @@ int main(int argc, char** argv) {
     }
     const Simulation& sim = run->simulation();
     const long steps = std::atol(argv[2]);
-    int64_t substeps = 0;
+    int64_t substeps = 0, solves = 0, iterations = 0, unsettled = 0;
     const double strain0 = sim.strain();
     const auto t0 = std::chrono::steady_clock::now();
     for (long k = 0; k < steps; ++k) {
       run->advance(1);
       substeps += sim.substeps();
+      const ImplicitSolveStats& solve = sim.lastImplicitSolve();  // each step's last substep
+      solves += solve.solves, iterations += solve.iterations, unsettled += solve.unsettled;
     }
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -52,6 +55,12 @@ int main(int argc, char** argv) {
         "%.4g s per strain, %.2f substeps per step of %.3g contact times, %.3g ms per substep\n",
         seconds / (sim.strain() - strain0), perStep, sc.dt() / perStep / contactTime,
         1e3 * seconds / double(substeps));
+    if (sc.implicit())
+      std::printf(
+          "implicit, each step's last substep: %.2f solves, %.1f CG iterations, %.2f contacts "
+          "left unsettled\n",
+          double(solves) / double(steps), double(iterations) / double(steps),
+          double(unsettled) / double(steps));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "shearlab_adaptive_step: %s\n", e.what());
     fs::remove_all(copy);

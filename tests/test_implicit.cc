@@ -144,7 +144,57 @@ TEST(Implicit, SlidingContactsDissipateAtLargeSteps) {
   }
   EXPECT_GT(dissipating, 0.95 * steps);
   EXPECT_GT(sliding, 0.05 * visc) << "sliding " << sliding << " viscous " << visc;
-  EXPECT_LE(sim.lastImplicitSolve().solves, 8);
+  EXPECT_LE(sim.lastImplicitSolve().solves, sc.implicit_rounds);
+}
+
+TEST(Implicit, MoreRoundsLeaveFewerContactsUnsettled) {
+  // Each round switches the contacts its solve contradicts; those the last solve still
+  // contradicts are left to the next force pass. From the same packing, over the same steps,
+  // one round leaves many, the default three few, and eight fewer still (not none: a contact
+  // at the cap switches at most once a step).
+  Scene sc = implicitScene(10.0, 0.5, 1e-3, 200);
+  sc.preshear_strain = 0.1;
+  auto unsettledOver = [&](int64_t rounds, int64_t* solves) {
+    Scene s = sc;
+    s.implicit_rounds = rounds;
+    Simulation sim(s);
+    sim.finishPreparation();
+    sim.advance(100);
+    int64_t unsettled = 0;
+    *solves = 0;
+    for (int k = 0; k < 200; ++k) {
+      sim.advance(1);
+      unsettled += sim.lastImplicitSolve().unsettled;
+      *solves = std::max(*solves, sim.lastImplicitSolve().solves);
+    }
+    return unsettled;
+  };
+  int64_t solves1 = 0, solves3 = 0, solves8 = 0;
+  const int64_t one = unsettledOver(1, &solves1), three = unsettledOver(3, &solves3),
+                eight = unsettledOver(8, &solves8);
+  EXPECT_EQ(solves1, 1);
+  EXPECT_LE(solves3, 3);
+  EXPECT_LE(solves8, 8);
+  EXPECT_GT(one, 0) << "contacts switch state over a step at dt_factor 10";
+  EXPECT_LT(three, one / 3) << "one " << one << " three " << three;
+  EXPECT_LE(eight, three) << "three " << three << " eight " << eight;
+}
+
+TEST(Implicit, ScenesRecordedWithTheFormerToleranceDefaultStillLoad) {
+  // Checkpoints written before the default tolerance became 1e-3 record 1e-6, which an explicit
+  // scene may not hold; read back, it is today's default and the hash is as it was.
+  nlohmann::json recorded = sceneToJson(Scene{});
+  recorded.erase("name");
+  recorded["implicit_tolerance"] = 1e-6;
+  EXPECT_THROW(sceneFromJson(recorded, "recorded"), PresetError);
+  forgetFormerDefaults(recorded);
+  const Scene back = sceneFromJson(recorded, "recorded");
+  EXPECT_EQ(back.implicit_tolerance, Scene{}.implicit_tolerance);
+  EXPECT_EQ(sceneHash(back), sceneHash(Scene{}));
+  recorded["integrator"] = "overdamped_implicit";
+  recorded["implicit_tolerance"] = 1e-8;  // a value the run chose stays
+  forgetFormerDefaults(recorded);
+  EXPECT_EQ(sceneFromJson(recorded, "recorded").implicit_tolerance, 1e-8);
 }
 
 TEST(Implicit, CholeskyAndConjugateGradientGiveTheSameStep) {
@@ -197,6 +247,10 @@ TEST(Implicit, SceneChecksNameTheFields) {
   EXPECT_NE(m.find("'implicit_solver'"), std::string::npos) << m;
   m = presetErrorOf(R"({"integrator": "overdamped_implicit", "implicit_tolerance": 0.5})");
   EXPECT_NE(m.find("implicit_tolerance"), std::string::npos) << m;
+  m = presetErrorOf(R"({"integrator": "overdamped_implicit", "implicit_rounds": 0})");
+  EXPECT_NE(m.find("implicit_rounds"), std::string::npos) << m;
+  m = presetErrorOf(R"({"implicit_rounds": 5})");
+  EXPECT_NE(m.find("'implicit_rounds'"), std::string::npos) << m;
 }
 
 }  // namespace

@@ -241,6 +241,19 @@ json sceneToJson(const Scene& s) {
   return j;
 }
 
+void forgetFormerDefaults(json& recorded) {
+  struct FormerDefault {
+    const char* field;
+    double value;
+  };
+  // implicit_tolerance: 1e-6 until the implicit step's rounds were cut (2026-12-17).
+  constexpr FormerDefault kFormer[] = {{"implicit_tolerance", 1e-6}};
+  for (const FormerDefault& f : kFormer) {
+    const auto it = recorded.find(f.field);
+    if (it != recorded.end() && it->is_number() && it->get<double>() == f.value) recorded.erase(it);
+  }
+}
+
 std::string sceneHash(const Scene& s) {
   json j = json::object();
   for (const auto& f : sceneFields()) {

@@ -26,6 +26,10 @@ void applyOverrides(Scene& scene, const std::vector<std::string>& assignments);
 
 // Every field, resolved, in schema order (plus "name").
 nlohmann::json sceneToJson(const Scene& scene);
+// A scene recorded by an older shearlab (a checkpoint's) wrote every field, so a field whose
+// default has changed since holds its former default where the run left it unset: drop it,
+// so that it takes today's default, as fields added since do.
+void forgetFormerDefaults(nlohmann::json& recordedScene);
 // Hash of the fields that change results: two runs with the same hash compute the same thing.
 std::string sceneHash(const Scene& scene);
 

@@ -282,22 +282,19 @@ StepRecord OverdampedImplicit::step(State& s, NeighborList& nl, Boundary* bounda
   stats_ = ImplicitSolveStats{};
   stats_.unknowns = m;
   // Solve, then let the contacts whose state (touching, Coulomb) the solution contradicts switch,
-  // and solve again (an active set; a few rounds at most, each warm-started). Rounds solve to
-  // 1e-3 while states still switch; once they settle, to the tolerance, and if that solution
-  // still switches one, the rounds go on at the tolerance: the states the step keeps are those
-  // of its final solve, whichever the solver.
-  constexpr int kMaxStateRounds = 8;
-  double tolerance = std::max(settings_.tolerance, 1e-3);
+  // and solve again (an active set, each round warm-started), for at most maxRounds solves. A
+  // contact the last solve still contradicts moves as that solve assumed, and the next force
+  // pass, which takes each contact's state from the geometry, settles it: the rounds after the
+  // third switch a contact or two of thousands each and would cost a solve apiece
+  // (docs/accuracy.md "The implicit step").
   int64_t iterations = 0;
-  for (int round = 0; round < kMaxStateRounds; ++round) {
+  for (int round = 0; round < settings_.maxRounds; ++round) {
     applyContactStates(in);
-    if (round == kMaxStateRounds - 1) tolerance = settings_.tolerance;
-    solveOnce(round == 0 ? guess : u_, tolerance);
+    solveOnce(round == 0 ? guess : u_, settings_.tolerance);
     iterations += stats_.iterations;
     ++stats_.solves;
-    const bool settled = updateContactStates(in) == 0;
-    if (settled && tolerance == settings_.tolerance) break;
-    if (settled) tolerance = settings_.tolerance;  // solve the settled states again, tightly
+    stats_.unsettled = updateContactStates(in);
+    if (stats_.unsettled == 0) break;
   }
   stats_.iterations = iterations;
   if (implicitWall) {

@@ -31,7 +31,8 @@ enum class ImplicitSolverKind { ConjugateGradient, Cholesky };
 
 struct ImplicitSolverSettings {
   ImplicitSolverKind kind = ImplicitSolverKind::ConjugateGradient;
-  double tolerance = 1e-6;  // CG: relative residual |b - A u| / |b|
+  double tolerance = 1e-3;  // CG: relative residual |b - A u| / |b|
+  int maxRounds = 3;        // solves that settle the contact states
 };
 
 struct ImplicitSolveStats {
@@ -39,6 +40,7 @@ struct ImplicitSolveStats {
   int64_t solves = 0;      // linear solves of the step (one more per round of contact switches)
   int64_t iterations = 0;  // CG iterations (0 for Cholesky)
   double residual = 0;     // relative residual reached
+  int64_t unsettled = 0;   // contacts whose state the final solve contradicts
 };
 
 class OverdampedImplicit final : public Integrator {

@@ -59,7 +59,7 @@ void Simulation::setImplicitSolver() {
   implicit_.setSolver({scene_.implicit_solver == ImplicitSolver::Cholesky
                            ? ImplicitSolverKind::Cholesky
                            : ImplicitSolverKind::ConjugateGradient,
-                       scene_.implicit_tolerance});
+                       scene_.implicit_tolerance, static_cast<int>(scene_.implicit_rounds)});
 }
 
 Simulation::Simulation(const Scene& scene, int threads) : Simulation(scene, threads, RestoreTag{}) {

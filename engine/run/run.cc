@@ -139,6 +139,7 @@ SavedRun loadSavedRun(const std::string& dir, const char* verb, bool force, int 
   }
   const std::string name = sceneJson.value("name", "scene");
   sceneJson.erase("name");
+  forgetFormerDefaults(sceneJson);
   Scene base;
   base.name = name;
   try {
@@ -147,7 +148,11 @@ SavedRun loadSavedRun(const std::string& dir, const char* verb, bool force, int 
     throw RunInputError(what + e.what());
   }
   if (sceneHash(r.scene) != r.file.header.sceneHash)
-    throw RunInputError(what + "the checkpoint's scene does not match its hash");
+    throw RunInputError(
+        what + "the checkpoint's scene does not match its hash (shearlab " + r.file.header.version +
+        " wrote it: the file is damaged, or a default has changed since for a field "
+        "it left unset; continue the run with that shearlab, or start it "
+        "again)");
   BinaryReader reader(r.file.payload.data(), r.file.payload.size());
   try {
     r.sim = Simulation::restore(r.scene, reader, threads);

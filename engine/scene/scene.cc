@@ -101,9 +101,11 @@ std::vector<std::string> checkSceneConsistency(const Scene& s) {
         "fields 'adaptive_displacement' and 'adaptive_stability' apply only with "
         "'adaptive_dt': true");
   if (!s.implicit() && (s.implicit_solver != Scene{}.implicit_solver ||
-                        s.implicit_tolerance != Scene{}.implicit_tolerance))
+                        s.implicit_tolerance != Scene{}.implicit_tolerance ||
+                        s.implicit_rounds != Scene{}.implicit_rounds))
     fail(
-        "fields 'implicit_solver' and 'implicit_tolerance' apply only with integrator "
+        "fields 'implicit_solver', 'implicit_tolerance' and 'implicit_rounds' apply only with "
+        "integrator "
         "\"overdamped_implicit\"");
   if (!s.inertial() && (s.density != Scene{}.density || s.restitution != Scene{}.restitution))
     fail(

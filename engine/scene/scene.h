@@ -77,7 +77,8 @@ struct Scene {
   double restitution = 0.5;  // inertial: normal restitution coefficient e of a collision
   // Implicit: the linear solver of each step and its tolerance (conjugate gradient only).
   ImplicitSolver implicit_solver = ImplicitSolver::ConjugateGradient;
-  double implicit_tolerance = 1e-6;
+  double implicit_tolerance = 1e-3;
+  int64_t implicit_rounds = 3;  // solves per step that settle the contacts' states
   BoundaryKind boundary = BoundaryKind::Walls;
   double skin = 0.2;
   double sample_every = 0.05;    // strain between samples

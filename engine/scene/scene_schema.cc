@@ -200,8 +200,14 @@ std::vector<FieldSpec> makeFields() {
                            "Implicit: the linear solver of each step, conjugate gradient "
                            "(warm-started) or sparse Cholesky.")),
       hashedWhenSet(number("implicit_tolerance", &Scene::implicit_tolerance, "-",
-                           "Implicit, cg: relative residual at which each step's solve stops.",
+                           "Implicit, cg: relative residual at which each solve stops (1e-3 "
+                           "moves a disk by ~1e-3 of its step's displacement).",
                            1e-14, 1e-2)),
+      hashedWhenSet(number("implicit_rounds", &Scene::implicit_rounds, "-",
+                           "Implicit: the most solves per step that settle the contacts' states "
+                           "(touching, sticking, sliding); a contact the last solve still "
+                           "contradicts is left to the next force pass.",
+                           1, 20)),
       // Added with the inertial mode: hashed only when set, so older scenes keep their hashes.
       hashedWhenSet(number("density", &Scene::density, "eta0^2/(p D^2)",
                            "Inertial: disk mass per area rho (mass rho pi R^2); St = rho "
