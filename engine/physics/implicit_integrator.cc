@@ -22,6 +22,7 @@ void OverdampedImplicit::collectContacts(const State& s, const NeighborList& nl,
   const double dt = in.dt, kn = in.law.kn, kt = in.law.kt;
   contacts_.clear();
   rows_.clear();
+  freePairs_.clear();
   for (size_t i = 0; i + 1 < nl.start.size(); ++i)
     for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
       const PairState& pk = nl.pairs[k];
@@ -76,6 +77,11 @@ void OverdampedImplicit::collectContacts(const State& s, const NeighborList& nl,
       c.fnEnd = pk.fn;
       c.touching = touching, c.fresh = !touching;
       c.coulomb = state;
+      c.freePair = -1;
+      if (dof_[i] >= 0 && dof_[j] >= 0) {
+        c.freePair = static_cast<int32_t>(freePairs_.size());
+        freePairs_.push_back({dof_[i], dof_[j], nx, ny, 0.0, 0.0});
+      }
       contacts_.push_back(c);
     }
 }
@@ -104,6 +110,7 @@ void OverdampedImplicit::applyContactStates(const StepInputs& in) {
     }
     for (int32_t r = c.first; r < c.first + c.count; ++r)
       b_[rows_[r].dof] += rows_[r].normal * dfn + rows_[r].tangential * dft;
+    if (c.freePair >= 0) freePairs_[c.freePair].knDt = c.knDt, freePairs_[c.freePair].ktDt = c.ktDt;
   }
 }
 
@@ -145,8 +152,31 @@ int OverdampedImplicit::updateContactStates(const StepInputs& in) {
 
 void OverdampedImplicit::applyOperator(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
   y = drag_.cwiseProduct(x);
+  // The rows of collectContacts, j's then i's, summed in their order: the same bits as the
+  // general loop below.
+  if (friction_) {
+    for (const FreePair& c : freePairs_) {
+      const double xj = x[c.j], yj = x[c.j + 1], wj = x[c.j + 2];
+      const double xi = x[c.i], yi = x[c.i + 1], wi = x[c.i + 2];
+      const double un = c.nx * xj + c.ny * yj - c.nx * xi - c.ny * yi;
+      const double ut = -c.ny * xj + c.nx * yj - wj + c.ny * xi - c.nx * yi - wi;
+      const double fn = c.knDt * un, ft = c.ktDt * ut;
+      y[c.j] += c.nx * fn + -c.ny * ft, y[c.j + 1] += c.ny * fn + c.nx * ft, y[c.j + 2] -= ft;
+      y[c.i] += -c.nx * fn + c.ny * ft, y[c.i + 1] += -c.ny * fn + -c.nx * ft, y[c.i + 2] -= ft;
+    }
+  } else {
+    for (const FreePair& c : freePairs_) {
+      const double xj = x[c.j], yj = x[c.j + 1], xi = x[c.i], yi = x[c.i + 1];
+      const double un = c.nx * xj + c.ny * yj - c.nx * xi - c.ny * yi;
+      const double ut = -c.ny * xj + c.nx * yj + c.ny * xi - c.nx * yi;
+      const double fn = c.knDt * un, ft = c.ktDt * ut;
+      y[c.j] += c.nx * fn + -c.ny * ft, y[c.j + 1] += c.ny * fn + c.nx * ft;
+      y[c.i] += -c.nx * fn + c.ny * ft, y[c.i + 1] += -c.ny * fn + -c.nx * ft;
+    }
+  }
   const Row* rows = rows_.data();
   for (const ContactRows& c : contacts_) {
+    if (c.freePair >= 0) continue;
     double un = 0, ut = 0;
     for (int32_t r = c.first; r < c.first + c.count; ++r)
       un += rows[r].normal * x[rows[r].dof], ut += rows[r].tangential * x[rows[r].dof];
@@ -235,6 +265,7 @@ StepRecord OverdampedImplicit::step(State& s, NeighborList& nl, Boundary* bounda
   const size_t n = p.size();
   const bool friction = in.law.friction() && nl.xi.size() == nl.pairs.size();
   const int per = friction ? 3 : 2;
+  friction_ = friction;
   const double cd = translationalDrag(), wa = flow.omega();
   dof_.assign(n, -1);
   knownVx_.resize(n), knownVy_.resize(n), knownW_.resize(n);

@@ -69,6 +69,14 @@ class OverdampedImplicit final : public Integrator {
     bool fresh;            // a gap at the start: no tangential force over this step
     Coulomb coulomb;
     bool switchedNormal, switchedCoulomb;  // this step's solves changed that state already
+    int32_t freePair;                      // its entry in freePairs_, or -1
+  };
+  // A contact between two free disks, most of them: its rows follow from the normal alone
+  // (x, y, R domega of each disk), so the operator applies it without reading rows_.
+  struct FreePair {
+    int32_t i, j;  // the disks' first unknowns
+    double nx, ny;
+    double knDt, ktDt;
   };
 
  private:
@@ -91,6 +99,8 @@ class OverdampedImplicit final : public Integrator {
   std::vector<double> knownVx_, knownVy_, knownW_;  // V^known per particle
   std::vector<ContactRows> contacts_;
   std::vector<Row> rows_;
+  std::vector<FreePair> freePairs_;
+  bool friction_ = false;           // unknowns per disk: 3 with friction, else 2
   Eigen::VectorXd drag_;            // C, the diagonal
   Eigen::VectorXd forces_, b_, u_;  // forces_: F(x) per unknown
 };
