@@ -112,6 +112,9 @@ void OverdampedImplicit::applyContactStates(const StepInputs& in) {
       b_[rows_[r].dof] += rows_[r].normal * dfn + rows_[r].tangential * dft;
     if (c.freePair >= 0) freePairs_[c.freePair].knDt = c.knDt, freePairs_[c.freePair].ktDt = c.ktDt;
   }
+  touchingFreePairs_.clear();
+  for (const FreePair& f : freePairs_)
+    if (f.knDt != 0) touchingFreePairs_.push_back(f);
 }
 
 // The force pass's own tests, taken at the end of the step, so that the next force pass
@@ -155,7 +158,7 @@ void OverdampedImplicit::applyOperator(const Eigen::VectorXd& x, Eigen::VectorXd
   // The rows of collectContacts, j's then i's, summed in their order: the same bits as the
   // general loop below.
   if (friction_) {
-    for (const FreePair& c : freePairs_) {
+    for (const FreePair& c : touchingFreePairs_) {
       const double xj = x[c.j], yj = x[c.j + 1], wj = x[c.j + 2];
       const double xi = x[c.i], yi = x[c.i + 1], wi = x[c.i + 2];
       const double un = c.nx * xj + c.ny * yj - c.nx * xi - c.ny * yi;
@@ -165,7 +168,7 @@ void OverdampedImplicit::applyOperator(const Eigen::VectorXd& x, Eigen::VectorXd
       y[c.i] += -c.nx * fn + c.ny * ft, y[c.i + 1] += -c.ny * fn + -c.nx * ft, y[c.i + 2] -= ft;
     }
   } else {
-    for (const FreePair& c : freePairs_) {
+    for (const FreePair& c : touchingFreePairs_) {
       const double xj = x[c.j], yj = x[c.j + 1], xi = x[c.i], yi = x[c.i + 1];
       const double un = c.nx * xj + c.ny * yj - c.nx * xi - c.ny * yi;
       const double ut = -c.ny * xj + c.nx * yj + c.ny * xi - c.nx * yi;
