@@ -41,6 +41,29 @@ TEST(Estimate, StepsTimeAndThreadsFollowTheScene) {
   }
 }
 
+TEST(Estimate, RateClassesSeparateTheKindsOfStep) {
+  // A sweep calibrates once per class: fixed explicit steps share a rate across J, N and dt,
+  // but not across friction or integrators; each implicit or adaptive scene has its own.
+  Scene a;
+  a.mu_p = 0.5;
+  Scene b = a;
+  b.J = 1e-4, b.N = 4000, b.dt_factor = 0.05;
+  EXPECT_EQ(rateClass(a), rateClass(b));
+  Scene frictionless = a;
+  frictionless.mu_p = 0;
+  EXPECT_NE(rateClass(a), rateClass(frictionless));
+  Scene implicitA = a;
+  implicitA.integrator = IntegratorKind::OverdampedImplicit;
+  implicitA.dt_factor = 10;
+  Scene implicitB = implicitA;
+  implicitB.dt_factor = 30;
+  EXPECT_NE(rateClass(implicitA), rateClass(a));
+  EXPECT_NE(rateClass(implicitA), rateClass(implicitB));
+  Scene adaptive = a;
+  adaptive.adaptive_dt = true;
+  EXPECT_NE(rateClass(adaptive), rateClass(a));
+}
+
 TEST(Estimate, AScheduleCountsTheStepsOfEachStage) {
   Scene s = testing::quickScene(400, 0.5, 0.04, 2.0);
   s.preshear_strain = 0.5;

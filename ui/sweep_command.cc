@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
 
 #include "cli_args.h"
@@ -93,9 +94,17 @@ void checkPointRecords(const SweepPlan& plan, const std::string& dir) {
   }
 }
 
-std::vector<double> pointSeconds(const SweepPlan& plan, double rate) {
+// One calibration per class of step among the points: a sweep that mixes integrators or
+// friction (or holds implicit points) must not price every point at its first point's rate.
+std::vector<double> pointSeconds(const SweepPlan& plan) {
+  std::map<std::string, double> rates;
   std::vector<double> s;
-  for (const SweepPoint& p : plan.points) s.push_back(estimateCost(p.scene, rate, 1).wallSeconds);
+  for (const SweepPoint& p : plan.points) {
+    const std::string key = rateClass(p.scene);
+    auto it = rates.find(key);
+    if (it == rates.end()) it = rates.emplace(key, measureRateOneThread(p.scene)).first;
+    s.push_back(estimateCost(p.scene, it->second, 1).wallSeconds);
+  }
   return s;
 }
 
@@ -189,7 +198,7 @@ int runSweep(SweepOptions o) {
 
   std::vector<double> seconds;
   if (o.chain < 0 && !o.slurm) {
-    seconds = pointSeconds(plan, measureRateOneThread(plan.points.front().scene));
+    seconds = pointSeconds(plan);
     printEstimate(plan, seconds, o.jobs);
   }
   if (o.estimateOnly) return kExitOk;

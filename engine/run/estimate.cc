@@ -109,6 +109,12 @@ double measureRateOneThread(const Scene& s, double calibrationSeconds) {
   return double(steps) * double(sim.state().p.size()) / seconds;
 }
 
+std::string rateClass(const Scene& s) {
+  if (s.implicit() || s.adaptive_dt) return "scene " + sceneHash(s);
+  return "step " + std::to_string(static_cast<int>(s.integrator)) + " friction " +
+         std::to_string(s.mu_p > 0) + " boundary " + std::to_string(static_cast<int>(s.boundary));
+}
+
 std::string describeCost(const CostEstimate& e) {
   char buf[256];
   std::snprintf(buf, sizeof buf,
