@@ -62,6 +62,15 @@ TEST(Estimate, RateClassesSeparateTheKindsOfStep) {
   Scene adaptive = a;
   adaptive.adaptive_dt = true;
   EXPECT_NE(rateClass(adaptive), rateClass(a));
+  Scene otherSeed = implicitA;  // what a sweep varies beside the physics
+  otherSeed.seed = 7, otherSeed.strain = 3;
+  EXPECT_EQ(rateClass(otherSeed), rateClass(implicitA));
+  Scene inertial = a;
+  inertial.integrator = IntegratorKind::Inertial;
+  EXPECT_NE(rateClass(inertial), rateClass(a));
+  Scene box = a;
+  box.boundary = BoundaryKind::LeesEdwards;
+  EXPECT_NE(rateClass(box), rateClass(a));
 }
 
 TEST(Estimate, AScheduleCountsTheStepsOfEachStage) {

@@ -150,8 +150,8 @@ TEST(Implicit, SlidingContactsDissipateAtLargeSteps) {
 TEST(Implicit, MoreRoundsLeaveFewerContactsUnsettled) {
   // Each round switches the contacts its solve contradicts; those the last solve still
   // contradicts are left to the next force pass. From the same packing, over the same steps,
-  // one round leaves many, the default three few, and eight fewer still (not none: a contact
-  // at the cap switches at most once a step).
+  // one round leaves many, the default three a few per step, and eight about as many: a
+  // contact contradicted again after its one switch of the step keeps its state.
   Scene sc = implicitScene(10.0, 0.5, 1e-3, 200);
   sc.preshear_strain = 0.1;
   auto unsettledOver = [&](int64_t rounds, int64_t* solves) {
@@ -173,28 +173,42 @@ TEST(Implicit, MoreRoundsLeaveFewerContactsUnsettled) {
   const int64_t one = unsettledOver(1, &solves1), three = unsettledOver(3, &solves3),
                 eight = unsettledOver(8, &solves8);
   EXPECT_EQ(solves1, 1);
-  EXPECT_LE(solves3, 3);
-  EXPECT_LE(solves8, 8);
+  EXPECT_EQ(solves3, 3) << "some step used all three";
+  EXPECT_GT(solves8, 3) << "some step needed more than three";
   EXPECT_GT(one, 0) << "contacts switch state over a step at dt_factor 10";
-  EXPECT_LT(three, one / 3) << "one " << one << " three " << three;
-  EXPECT_LE(eight, three) << "three " << three << " eight " << eight;
+  EXPECT_LT(three, one / 50) << "one " << one << " three " << three;
+  // Beyond three rounds little is left to settle: most of what remains had switched already.
+  EXPECT_LT(eight, three + three / 4) << "three " << three << " eight " << eight;
+  EXPECT_GT(eight, three / 2) << "three " << three << " eight " << eight;
 }
 
 TEST(Implicit, ScenesRecordedWithTheFormerToleranceDefaultStillLoad) {
-  // Checkpoints written before the default tolerance became 1e-3 record 1e-6, which an explicit
-  // scene may not hold; read back, it is today's default and the hash is as it was.
-  nlohmann::json recorded = sceneToJson(Scene{});
+  // Scenes written out in full before the default tolerance became 1e-3 hold 1e-6, which an
+  // explicit scene may not: read back, it is today's default and the hash is the recorded one.
+  Scene explicitScene;
+  nlohmann::json recorded = sceneToJson(explicitScene);
   recorded.erase("name");
   recorded["implicit_tolerance"] = 1e-6;
   EXPECT_THROW(sceneFromJson(recorded, "recorded"), PresetError);
-  forgetFormerDefaults(recorded);
-  const Scene back = sceneFromJson(recorded, "recorded");
+  const Scene back = recordedSceneFromJson(recorded, "recorded", Scene{}, sceneHash(explicitScene));
   EXPECT_EQ(back.implicit_tolerance, Scene{}.implicit_tolerance);
-  EXPECT_EQ(sceneHash(back), sceneHash(Scene{}));
+  EXPECT_EQ(sceneHash(back), sceneHash(explicitScene));
+  EXPECT_EQ(recordedSceneFromJson(recorded, "a saved preset", Scene{}).implicit_tolerance,
+            Scene{}.implicit_tolerance);
+  // An implicit run of that time left it unset (its hash omits it): today's default.
+  Scene implicitScene = explicitScene;
+  implicitScene.integrator = IntegratorKind::OverdampedImplicit;
   recorded["integrator"] = "overdamped_implicit";
-  recorded["implicit_tolerance"] = 1e-8;  // a value the run chose stays
-  forgetFormerDefaults(recorded);
-  EXPECT_EQ(sceneFromJson(recorded, "recorded").implicit_tolerance, 1e-8);
+  EXPECT_EQ(recordedSceneFromJson(recorded, "recorded", Scene{}, sceneHash(implicitScene))
+                .implicit_tolerance,
+            Scene{}.implicit_tolerance);
+  // A run that sets 1e-6 today (its hash holds it) keeps it, and so does any other value.
+  implicitScene.implicit_tolerance = 1e-6;
+  EXPECT_EQ(recordedSceneFromJson(recorded, "recorded", Scene{}, sceneHash(implicitScene))
+                .implicit_tolerance,
+            1e-6);
+  recorded["implicit_tolerance"] = 1e-8;
+  EXPECT_EQ(recordedSceneFromJson(recorded, "recorded", Scene{}).implicit_tolerance, 1e-8);
 }
 
 TEST(Implicit, CholeskyAndConjugateGradientGiveTheSameStep) {
@@ -213,6 +227,22 @@ TEST(Implicit, CholeskyAndConjugateGradientGiveTheSameStep) {
   EXPECT_LT(testing::largestSeparation(cg, chol), 5e-3 * sc.Delta);
   EXPECT_LT(chol.lastImplicitSolve().residual, 1e-12);
   EXPECT_EQ(chol.lastImplicitSolve().iterations, 0);
+}
+
+TEST(Implicit, CholeskyAndConjugateGradientGiveTheSameStepWithoutFriction) {
+  // Frictionless contacts take the operator's two-unknown path.
+  Scene sc = implicitScene(3.0, 0.0);
+  sc.preshear_strain = 0;
+  sc.implicit_tolerance = 1e-12;
+  Simulation cg(sc);
+  sc.implicit_solver = ImplicitSolver::Cholesky;
+  Simulation chol(sc);
+  cg.finishPreparation();
+  chol.finishPreparation();
+  cg.advance(20);
+  chol.advance(20);
+  EXPECT_LT(testing::largestSeparation(cg, chol), 5e-3 * sc.Delta);
+  EXPECT_GT(cg.lastImplicitSolve().iterations, 0);
 }
 
 TEST(Implicit, ResultsDoNotDependOnTheThreadCount) {

@@ -247,8 +247,9 @@ int RunCommand::finish() {
 // Long runs say what they will cost before any work (`shearlab estimate` for any run).
 static void printEstimateIfLong(const Scene& scene, int threads) {
   constexpr double kLongParticleSteps = 2e9;  // about a minute on one core
-  // An implicit step costs ~60 explicit ones (3.9e5 particle-steps/s at dt_factor 10 against
-  // 2.3e7, docs/accuracy.md): its runs count as long at 60x fewer particle-steps.
+  // An implicit step costs ~40-90 explicit ones (1.2-2.5 ms per step of 1,000 disks at
+  // dt_factor 10-30 against 0.03 ms, docs/accuracy.md): its runs count as long at 60x fewer
+  // particle-steps.
   // An adaptive explicit step of dt_factor F takes about F / 0.2 substeps (dt lambda_max = 1).
   double stepCost = scene.implicit() ? 60.0 : 1.0;
   if (scene.adaptive_dt && !scene.implicit()) stepCost = std::max(1.0, scene.dt_factor / 0.2);

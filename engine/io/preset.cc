@@ -193,7 +193,7 @@ Scene loadPreset(const std::string& path) {
   stem = json::parse(shown(json(stem))).get<std::string>();  // the name goes into JSON files
   Scene base;
   base.name = stem;
-  return sceneFromJson(j, path, base);
+  return recordedSceneFromJson(j, path, base);
 }
 
 void applyOverrides(Scene& s, const std::vector<std::string>& assignments) {
@@ -241,17 +241,37 @@ json sceneToJson(const Scene& s) {
   return j;
 }
 
-void forgetFormerDefaults(json& recorded) {
+namespace {
+// Returns whether it dropped any.
+bool forgetFormerDefaults(json& recorded) {
   struct FormerDefault {
     const char* field;
     double value;
   };
   // implicit_tolerance: 1e-6 until the implicit step's rounds were cut (2026-12-17).
   constexpr FormerDefault kFormer[] = {{"implicit_tolerance", 1e-6}};
+  bool dropped = false;
   for (const FormerDefault& f : kFormer) {
     const auto it = recorded.find(f.field);
-    if (it != recorded.end() && it->is_number() && it->get<double>() == f.value) recorded.erase(it);
+    if (it != recorded.end() && it->is_number() && it->get<double>() == f.value) {
+      recorded.erase(it);
+      dropped = true;
+    }
   }
+  return dropped;
+}
+}  // namespace
+
+Scene recordedSceneFromJson(json j, const std::string& origin, Scene base,
+                            const std::string& expectedHash) {
+  try {
+    Scene s = sceneFromJson(j, origin, base);
+    if (expectedHash.empty() || sceneHash(s) == expectedHash) return s;
+    if (!forgetFormerDefaults(j)) return s;  // the caller reports the mismatch
+  } catch (const PresetError&) {
+    if (!forgetFormerDefaults(j)) throw;
+  }
+  return sceneFromJson(j, origin, base);
 }
 
 std::string sceneHash(const Scene& s) {

@@ -26,10 +26,12 @@ void applyOverrides(Scene& scene, const std::vector<std::string>& assignments);
 
 // Every field, resolved, in schema order (plus "name").
 nlohmann::json sceneToJson(const Scene& scene);
-// A scene recorded by an older shearlab (a checkpoint's) wrote every field, so a field whose
-// default has changed since holds its former default where the run left it unset: drop it,
-// so that it takes today's default, as fields added since do.
-void forgetFormerDefaults(nlohmann::json& recordedScene);
+// A scene written out in full (a checkpoint's, a log header's, a preset the window saved) by an
+// older shearlab holds a field's former default where the run left it unset. Read it as
+// written; if that is refused, or its hash is not `expectedHash` (when given), read it again
+// with the former defaults dropped, so that they take today's, as fields added since do.
+Scene recordedSceneFromJson(nlohmann::json j, const std::string& origin, Scene base,
+                            const std::string& expectedHash = "");
 // Hash of the fields that change results: two runs with the same hash compute the same thing.
 std::string sceneHash(const Scene& scene);
 

@@ -124,39 +124,49 @@ void OverdampedImplicit::applyContactStates(const StepInputs& in) {
 // sticks if its slip reverses. Each state switches at most once per step: a contact held
 // exactly at the cap would otherwise flip for ever (sticking, its spring pulls past the cap;
 // sliding, its slip reverses); it keeps its second state, and the next force pass settles it.
-int OverdampedImplicit::updateContactStates(const StepInputs& in) {
-  int switched = 0;
+OverdampedImplicit::StateUpdate OverdampedImplicit::updateContactStates(const StepInputs& in) {
+  StateUpdate update;
   for (ContactRows& c : contacts_) {
     double un = c.gn, ut = c.gt;
     for (int32_t r = c.first; r < c.first + c.count; ++r)
       un += rows_[r].normal * u_[rows_[r].dof], ut += rows_[r].tangential * u_[rows_[r].dof];
     c.fnEnd = c.fnLinear - in.law.kn * in.dt * un;
-    if (!c.switchedNormal && c.touching != (c.fnEnd > 0)) {
-      c.touching = !c.touching;
-      c.switchedNormal = true;
-      ++switched;
-    }
-    if (!in.law.friction() || !c.touching || c.fresh || c.switchedCoulomb) continue;
-    if (c.coulomb == Coulomb::Stick) {
-      const double xiEnd = c.xi + ut * in.dt;
-      if (in.law.kt * std::abs(xiEnd) > in.law.mu * std::max(0.0, c.fnEnd) * (1 + 1e-12)) {
-        c.coulomb = xiEnd > 0 ? Coulomb::SlidePositive : Coulomb::SlideNegative;
-        c.switchedCoulomb = true;
-        ++switched;
+    bool contradicted = false;
+    if (c.touching != (c.fnEnd > 0)) {
+      contradicted = true;
+      if (!c.switchedNormal) {
+        c.touching = !c.touching;
+        c.switchedNormal = true;
+        ++update.switched;
       }
-    } else if (ut != 0 && (c.coulomb == Coulomb::SlidePositive) != (ut > 0)) {
-      c.coulomb = Coulomb::Stick;
-      c.switchedCoulomb = true;
-      ++switched;
     }
+    if (in.law.friction() && c.touching && !c.fresh) {
+      Coulomb next = c.coulomb;
+      if (c.coulomb == Coulomb::Stick) {
+        const double xiEnd = c.xi + ut * in.dt;
+        if (in.law.kt * std::abs(xiEnd) > in.law.mu * std::max(0.0, c.fnEnd) * (1 + 1e-12))
+          next = xiEnd > 0 ? Coulomb::SlidePositive : Coulomb::SlideNegative;
+      } else if (ut != 0 && (c.coulomb == Coulomb::SlidePositive) != (ut > 0)) {
+        next = Coulomb::Stick;
+      }
+      if (next != c.coulomb) {
+        contradicted = true;
+        if (!c.switchedCoulomb) {
+          c.coulomb = next;
+          c.switchedCoulomb = true;
+          ++update.switched;
+        }
+      }
+    }
+    update.contradicted += contradicted;
   }
-  return switched;
+  return update;
 }
 
 void OverdampedImplicit::applyOperator(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
   y = drag_.cwiseProduct(x);
-  // The rows of collectContacts, j's then i's, summed in their order: the same bits as the
-  // general loop below.
+  // The rows of collectContacts, j's then i's, summed in their order within the contact (the
+  // general loop below gives the same to rounding: it adds the contacts in another order).
   if (friction_) {
     for (const FreePair& c : touchingFreePairs_) {
       const double xj = x[c.j], yj = x[c.j + 1], wj = x[c.j + 2];
@@ -179,7 +189,7 @@ void OverdampedImplicit::applyOperator(const Eigen::VectorXd& x, Eigen::VectorXd
   }
   const Row* rows = rows_.data();
   for (const ContactRows& c : contacts_) {
-    if (c.freePair >= 0) continue;
+    if (c.freePair >= 0 || c.knDt == 0) continue;  // knDt == 0: a gap, nothing in K
     double un = 0, ut = 0;
     for (int32_t r = c.first; r < c.first + c.count; ++r)
       un += rows[r].normal * x[rows[r].dof], ut += rows[r].tangential * x[rows[r].dof];
@@ -327,8 +337,9 @@ StepRecord OverdampedImplicit::step(State& s, NeighborList& nl, Boundary* bounda
     solveOnce(round == 0 ? guess : u_, settings_.tolerance);
     iterations += stats_.iterations;
     ++stats_.solves;
-    stats_.unsettled = updateContactStates(in);
-    if (stats_.unsettled == 0) break;
+    const StateUpdate update = updateContactStates(in);
+    stats_.unsettled = update.contradicted;
+    if (update.switched == 0) break;  // the rest switched once already: rounds cannot help
   }
   stats_.iterations = iterations;
   if (implicitWall) {

@@ -110,7 +110,12 @@ double measureRateOneThread(const Scene& s, double calibrationSeconds) {
 }
 
 std::string rateClass(const Scene& s) {
-  if (s.implicit() || s.adaptive_dt) return "scene " + sceneHash(s);
+  if (s.implicit() || s.adaptive_dt) {
+    Scene physics = s;  // what a sweep varies beside the physics does not change the rate
+    physics.seed = Scene{}.seed, physics.strain = Scene{}.strain;
+    physics.until_steady = Scene{}.until_steady;
+    return "scene " + sceneHash(physics);
+  }
   return "step " + std::to_string(static_cast<int>(s.integrator)) + " friction " +
          std::to_string(s.mu_p > 0) + " boundary " + std::to_string(static_cast<int>(s.boundary));
 }

@@ -34,9 +34,10 @@ CostEstimate estimateCost(const Scene& s, double rateOneThread, int threads);
 double measureRateOneThread(const Scene& s, double calibrationSeconds = 0.3);
 
 // Scenes of one class share a measured rate (particle-steps per second): a fixed explicit or
-// inertial step's cost per particle-step depends on its integrator, friction and boundary, not
-// on J, N or dt; an implicit or adaptive step's on nearly every field (its solves and substeps
-// follow the flow), so each such scene is a class of its own.
+// inertial step's cost per particle-step depends mostly on its integrator, friction and
+// boundary (J, dt and N change it by tens of percent: neighbour-list rebuilds, caches); an
+// implicit or adaptive step's on nearly every field (its solves and substeps follow the flow),
+// so each such scene is a class of its own, up to its seed and length.
 std::string rateClass(const Scene& s);
 
 // "1,234,567 steps (700 preparation + 1,233,867 shear), about 3 min 20 s on 1 thread at

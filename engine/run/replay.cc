@@ -53,7 +53,8 @@ ReplayReport replayRun(const std::string& sourceDir, const RunStart& startIn) {
   base.name = log.header.value("scene", "scene");
   Scene scene;
   try {
-    scene = sceneFromJson(parameters, sourceDir + "/observables.jsonl header", base);
+    scene = recordedSceneFromJson(parameters, sourceDir + "/observables.jsonl header", base,
+                                  log.header.value("scene_hash", ""));
   } catch (const PresetError& e) {
     throw RunInputError(std::string("cannot replay: ") + e.what());
   }

@@ -139,11 +139,10 @@ SavedRun loadSavedRun(const std::string& dir, const char* verb, bool force, int 
   }
   const std::string name = sceneJson.value("name", "scene");
   sceneJson.erase("name");
-  forgetFormerDefaults(sceneJson);
   Scene base;
   base.name = name;
   try {
-    r.scene = sceneFromJson(sceneJson, file, base);
+    r.scene = recordedSceneFromJson(sceneJson, file, base, r.file.header.sceneHash);
   } catch (const PresetError& e) {
     throw RunInputError(what + e.what());
   }

@@ -200,8 +200,8 @@ std::vector<FieldSpec> makeFields() {
                            "Implicit: the linear solver of each step, conjugate gradient "
                            "(warm-started) or sparse Cholesky.")),
       hashedWhenSet(number("implicit_tolerance", &Scene::implicit_tolerance, "-",
-                           "Implicit, cg: relative residual at which each solve stops (1e-3 "
-                           "moves a disk by ~1e-3 of its step's displacement).",
+                           "Implicit, cg: relative residual |b - A u| / |b| at which each solve "
+                           "stops (the force balance to that share of the forces).",
                            1e-14, 1e-2)),
       hashedWhenSet(number("implicit_rounds", &Scene::implicit_rounds, "-",
                            "Implicit: the most solves per step that settle the contacts' states "
