@@ -163,30 +163,27 @@ OverdampedImplicit::StateUpdate OverdampedImplicit::updateContactStates(const St
   return update;
 }
 
+// A free pair's two rows are B's: the relative velocity of its contact point along n and t,
+// and its force back onto the two disks (rotation unknowns R domega, one tangential row each).
+template <bool Rotation>
+void OverdampedImplicit::applyFreePairs(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
+  for (const FreePair& c : touchingFreePairs_) {
+    const double spinSum = Rotation ? x[c.i + 2] + x[c.j + 2] : 0.0;
+    const RelativeVelocity g =
+        relativeVelocity(x[c.j] - x[c.i], x[c.j + 1] - x[c.i + 1], c.nx, c.ny, spinSum);
+    const double fn = c.knDt * g.normal, ft = c.ktDt * g.tangential;
+    const double fx = c.nx * fn - c.ny * ft, fy = c.ny * fn + c.nx * ft;
+    y[c.j] += fx, y[c.j + 1] += fy, y[c.i] -= fx, y[c.i + 1] -= fy;
+    if (Rotation) y[c.j + 2] -= ft, y[c.i + 2] -= ft;
+  }
+}
+
 void OverdampedImplicit::applyOperator(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
   y = drag_.cwiseProduct(x);
-  // The rows of collectContacts, j's then i's, summed in their order within the contact (the
-  // general loop below gives the same to rounding: it adds the contacts in another order).
-  if (friction_) {
-    for (const FreePair& c : touchingFreePairs_) {
-      const double xj = x[c.j], yj = x[c.j + 1], wj = x[c.j + 2];
-      const double xi = x[c.i], yi = x[c.i + 1], wi = x[c.i + 2];
-      const double un = c.nx * xj + c.ny * yj - c.nx * xi - c.ny * yi;
-      const double ut = -c.ny * xj + c.nx * yj - wj + c.ny * xi - c.nx * yi - wi;
-      const double fn = c.knDt * un, ft = c.ktDt * ut;
-      y[c.j] += c.nx * fn + -c.ny * ft, y[c.j + 1] += c.ny * fn + c.nx * ft, y[c.j + 2] -= ft;
-      y[c.i] += -c.nx * fn + c.ny * ft, y[c.i + 1] += -c.ny * fn + -c.nx * ft, y[c.i + 2] -= ft;
-    }
-  } else {
-    for (const FreePair& c : touchingFreePairs_) {
-      const double xj = x[c.j], yj = x[c.j + 1], xi = x[c.i], yi = x[c.i + 1];
-      const double un = c.nx * xj + c.ny * yj - c.nx * xi - c.ny * yi;
-      const double ut = -c.ny * xj + c.nx * yj + c.ny * xi - c.nx * yi;
-      const double fn = c.knDt * un, ft = c.ktDt * ut;
-      y[c.j] += c.nx * fn + -c.ny * ft, y[c.j + 1] += c.ny * fn + c.nx * ft;
-      y[c.i] += -c.nx * fn + c.ny * ft, y[c.i + 1] += -c.ny * fn + -c.nx * ft;
-    }
-  }
+  if (friction_)
+    applyFreePairs<true>(x, y);
+  else
+    applyFreePairs<false>(x, y);
   const Row* rows = rows_.data();
   for (const ContactRows& c : contacts_) {
     if (c.freePair >= 0 || c.knDt == 0) continue;  // knDt == 0: a gap, nothing in K

@@ -91,6 +91,8 @@ class OverdampedImplicit final : public Integrator {
   StateUpdate updateContactStates(const StepInputs& in);
   void solveOnce(const Eigen::VectorXd& guess, double tolerance);
   void applyOperator(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;  // y = (C + dt K) x
+  template <bool Rotation>
+  void applyFreePairs(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;  // y += dt K x
   void solveConjugateGradient(const Eigen::VectorXd& guess, double tolerance);
   void solveCholesky();
 
