@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 #include "engine/run/guards.h"
 #include "preset_errors.h"
@@ -211,38 +212,40 @@ TEST(Implicit, ScenesRecordedWithTheFormerToleranceDefaultStillLoad) {
   EXPECT_EQ(recordedSceneFromJson(recorded, "recorded", Scene{}).implicit_tolerance, 1e-8);
 }
 
+// Both solvers, solved tightly, from the same packing over 20 steps at dt_factor 3.
+struct SolverPair {
+  Scene scene;
+  std::unique_ptr<Simulation> cg, cholesky;
+};
+SolverPair bothSolversAfterTwentySteps(double mu) {
+  SolverPair r{implicitScene(3.0, mu), nullptr, nullptr};
+  r.scene.preshear_strain = 0;
+  r.scene.implicit_tolerance = 1e-12;
+  r.cg = std::make_unique<Simulation>(r.scene);
+  Scene chol = r.scene;
+  chol.implicit_solver = ImplicitSolver::Cholesky;
+  r.cholesky = std::make_unique<Simulation>(chol);
+  for (Simulation* sim : {r.cg.get(), r.cholesky.get()}) {
+    sim->finishPreparation();
+    sim->advance(20);
+  }
+  return r;
+}
+
 TEST(Implicit, CholeskyAndConjugateGradientGiveTheSameStep) {
-  Scene sc = implicitScene(3.0);
-  sc.preshear_strain = 0;
-  sc.implicit_tolerance = 1e-12;
-  Simulation cg(sc);
-  sc.implicit_solver = ImplicitSolver::Cholesky;
-  Simulation chol(sc);
-  cg.finishPreparation();
-  chol.finishPreparation();
-  cg.advance(20);
-  chol.advance(20);
+  const SolverPair r = bothSolversAfterTwentySteps(0.5);
   // The same step up to contacts at the margin of a state switch, which each solver's path
   // through the rounds may decide a step apart: within 0.005 Delta after 20 steps.
-  EXPECT_LT(testing::largestSeparation(cg, chol), 5e-3 * sc.Delta);
-  EXPECT_LT(chol.lastImplicitSolve().residual, 1e-12);
-  EXPECT_EQ(chol.lastImplicitSolve().iterations, 0);
+  EXPECT_LT(testing::largestSeparation(*r.cg, *r.cholesky), 5e-3 * r.scene.Delta);
+  EXPECT_LT(r.cholesky->lastImplicitSolve().residual, 1e-12);
+  EXPECT_EQ(r.cholesky->lastImplicitSolve().iterations, 0);
 }
 
 TEST(Implicit, CholeskyAndConjugateGradientGiveTheSameStepWithoutFriction) {
   // Frictionless contacts take the operator's two-unknown path.
-  Scene sc = implicitScene(3.0, 0.0);
-  sc.preshear_strain = 0;
-  sc.implicit_tolerance = 1e-12;
-  Simulation cg(sc);
-  sc.implicit_solver = ImplicitSolver::Cholesky;
-  Simulation chol(sc);
-  cg.finishPreparation();
-  chol.finishPreparation();
-  cg.advance(20);
-  chol.advance(20);
-  EXPECT_LT(testing::largestSeparation(cg, chol), 5e-3 * sc.Delta);
-  EXPECT_GT(cg.lastImplicitSolve().iterations, 0);
+  const SolverPair r = bothSolversAfterTwentySteps(0.0);
+  EXPECT_LT(testing::largestSeparation(*r.cg, *r.cholesky), 5e-3 * r.scene.Delta);
+  EXPECT_GT(r.cg->lastImplicitSolve().iterations, 0);
 }
 
 TEST(Implicit, ResultsDoNotDependOnTheThreadCount) {
