@@ -50,7 +50,15 @@ if(TARGET shearlab_man)
   target_compile_definitions(shearlab_tests PRIVATE SHEARLAB_HAVE_MAN=1)
   add_dependencies(shearlab_tests shearlab_man)
 endif()
-gtest_discover_tests(shearlab_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# Tests that step on two OpenMP threads reserve two of ctest's slots: libgomp's barriers spin
+# while they wait, so beside another test on a 2-core machine each barrier waits out a time
+# slice and a 1 s test took over 300 s (CI, 6ab0d95).
+set(SHEARLAB_TWO_THREAD_TESTS
+  "Determinism.ThreadCountDoesNotChangeTheResult:Determinism.RestoredSimulationContinuesBitIdentically:Cli.Sig*CheckpointsAndResumeIsBitIdentical")
+gtest_discover_tests(shearlab_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-${SHEARLAB_TWO_THREAD_TESTS}"
+  PROPERTIES TIMEOUT 300)
+gtest_discover_tests(shearlab_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${SHEARLAB_TWO_THREAD_TESTS}"
+  PROPERTIES TIMEOUT 300 PROCESSORS 2)
 
 # Regression references (tests/data/regression_reference.json): rewritten only on purpose, with
 #   shearlab_regression_reference --write tests/data/regression_reference.json

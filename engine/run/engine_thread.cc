@@ -427,20 +427,11 @@ void EngineThread::loop() {
     }
     const int64_t done = stepsTaken(run_->simulation()) - before;
     pendingSteps_ -= std::min(pendingSteps_, done > 0 ? done : n);  // stepping counts them off
-    {
-      const Simulation& sim = run_->simulation();
-      std::lock_guard<std::mutex> lock(mutex_);
-      status_.pendingSteps = pendingSteps_;
-      progressLocked(sim);  // cheap: kept current even when no snapshot is taken
-      if (events.failure) status_.failure = events.failure;
-    }
-    if (events.done && !finished_) {
+    const bool ended = events.done && !finished_;
+    if (ended) {
       run_->finishFrames();
       run_->finish();
       finished_ = true;
-      std::lock_guard<std::mutex> lock(mutex_);
-      status_.done = true;
-      status_.lastMessage = "the run ended: " + run_->folder() + "/summary.json";
     }
     double interval;
     bool taken;
@@ -450,9 +441,22 @@ void EngineThread::loop() {
       taken = taken_;
     }
     const double since = std::chrono::duration<double>(Clock::now() - lastPublish).count();
+    // The last state is published before the end or failure is: a reader who sees either
+    // then reads the state it ended in.
     if (finished_ || events.failure || paused_ || (since >= interval && taken)) {
       publish();
       lastPublish = Clock::now();
+    }
+    {
+      const Simulation& sim = run_->simulation();
+      std::lock_guard<std::mutex> lock(mutex_);
+      status_.pendingSteps = pendingSteps_;
+      progressLocked(sim);  // cheap: kept current even when no snapshot is taken
+      if (events.failure) status_.failure = events.failure;
+      if (ended) {
+        status_.done = true;
+        status_.lastMessage = "the run ended: " + run_->folder() + "/summary.json";
+      }
     }
     idle_.notify_all();
   }
