@@ -42,6 +42,7 @@ class RoughWalls final : public Boundary {
   // The top wall's drag, wall_drag * eta0 c_d N_topwall.
   static double topWallDrag(double wallDragFactor, size_t topGrains);
   double pressure() const { return pressure_; }
+  size_t topGrains() const { return top_.size(); }  // as of the last reindex
 
  private:
   double pressure_;

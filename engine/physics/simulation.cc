@@ -262,7 +262,8 @@ void Simulation::setTopWallDrag() {
     state_.walls.drag = leesEdwardsBoxDrag(scene_, state_);
     return;
   }
-  const size_t topGrains = state_.p.countKind(Kind::TopWall);
+  // The walls' own index, not a count over every particle: this runs every pre-shear step.
+  const size_t topGrains = static_cast<const RoughWalls&>(*walls_).topGrains();
   const double H = state_.walls.gap(), Lx = state_.Lx;
   const double modelDrag = RoughWalls::topWallDrag(scene_.wall_drag, topGrains);
   // The rate anneals linearly to a tenth over the pre-shear: the wall follows the pressure's
