@@ -20,6 +20,7 @@ add_library(shearlab_engine STATIC
   physics/simulation.cc
   physics/state.cc
   physics/stiffest_mode.cc
+  physics/thread_team.cc
   physics/wall_strips.cc
   run/guards.cc
   run/snapshot.cc

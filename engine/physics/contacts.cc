@@ -1,10 +1,10 @@
 #include "engine/physics/contacts.h"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 #include <vector>
+
+#include "engine/physics/thread_team.h"
 
 namespace shearlab {
 namespace {
@@ -184,18 +184,16 @@ void computeT(State& s, NeighborList& nl, const ContactLaw& law, double dt, bool
   // pairs and those of the row below are done: gather it at once (while it is in cache) when
   // the same thread did the row below, the chunk's first row after the barrier.
   auto rowFn = previousValid ? contactRow<Friction, true> : contactRow<Friction, false>;
-#pragma omp parallel num_threads(threads) if (threads > 1)
-  {
-    const int T = omp_get_num_threads(), t = omp_get_thread_num();
+  ThreadTeam::run(threads, [&](int t, int T) {
     const int first = static_cast<int>(static_cast<int64_t>(rows) * t / T);
     const int last = static_cast<int>(static_cast<int64_t>(rows) * (t + 1) / T);
     for (int r = first; r < last; ++r) {
       rowFn(K, nl.rowStart[r], nl.rowStart[r + 1], rowPower[r]);
       if (r > first) gatherRow<Friction>(K, nl.rowStart[r], nl.rowStart[r + 1]);
     }
-#pragma omp barrier
+    ThreadTeam::sync();
     if (first < last) gatherRow<Friction>(K, nl.rowStart[first], nl.rowStart[first + 1]);
-  }
+  });
   for (const auto& rp : rowPower) previous += rp;  // fixed order: thread-count independent
 }
 

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "engine/physics/disk_move.h"
+#include "engine/physics/thread_team.h"
 
 namespace shearlab {
 namespace {
@@ -78,10 +79,12 @@ void integrateAll(State& s, const NeighborList& nl, const AffineFlow& flow, doub
   const int rows = static_cast<int>(nl.rows());
   std::vector<RowResult> row(rows);
   const double sinceBuild = s.time + dt - nl.time0;
-#pragma omp parallel for schedule(static) num_threads(threads) if (threads > 1)
-  for (int r = 0; r < rows; ++r)
-    integrateRow<Friction, Capped>(s, nl, flow, dt, cap, sinceBuild, nl.rowStart[r],
-                                   nl.rowStart[r + 1], row[r]);
+  ThreadTeam::run(threads, [&](int t, int T) {  // each row's result is its own: any split
+    const int last = static_cast<int>(static_cast<int64_t>(rows) * (t + 1) / T);
+    for (int r = static_cast<int>(static_cast<int64_t>(rows) * t / T); r < last; ++r)
+      integrateRow<Friction, Capped>(s, nl, flow, dt, cap, sinceBuild, nl.rowStart[r],
+                                     nl.rowStart[r + 1], row[r]);
+  });
   double maxU2 = 0, maxSpin2 = 0;
   for (const auto& r : row) {
     rec.D_visc += r.dvisc;

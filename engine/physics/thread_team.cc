@@ -1,0 +1,90 @@
+#include "engine/physics/thread_team.h"
+
+#include <chrono>
+
+namespace shearlab {
+
+namespace {
+// The team whose region this thread is running (its own, or the one it works for).
+thread_local ThreadTeam* inRegion = nullptr;
+constexpr auto kSpin = std::chrono::microseconds(20);
+}  // namespace
+
+void SpinThenSleepBarrier::wait() {
+  const uint32_t generation = generation_.load(std::memory_order_acquire);
+  if (arrived_.fetch_add(1, std::memory_order_acq_rel) + 1 == count_) {
+    arrived_.store(0, std::memory_order_relaxed);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      generation_.fetch_add(1, std::memory_order_release);
+    }
+    wake_.notify_all();
+    return;
+  }
+  auto passed = [&] { return generation_.load(std::memory_order_acquire) != generation; };
+  const auto until = std::chrono::steady_clock::now() + kSpin;
+  while (std::chrono::steady_clock::now() < until) {
+    for (int k = 0; k < 32; ++k)
+      if (passed()) return;
+    std::this_thread::yield();  // a partner without a core of its own gets this one
+  }
+  std::unique_lock<std::mutex> lock(mutex_);
+  wake_.wait(lock, passed);
+}
+
+ThreadTeam& ThreadTeam::mine() {
+  thread_local ThreadTeam team;
+  return team;
+}
+
+ThreadTeam::~ThreadTeam() {
+  resize(1);
+}
+
+void ThreadTeam::resize(int threads) {
+  if (threads == size_) return;
+  if (!workers_.empty()) {
+    stop_ = true;
+    start_.wait();
+    for (std::thread& w : workers_) w.join();
+    workers_.clear();
+    stop_ = false;
+  }
+  size_ = threads;
+  for (SpinThenSleepBarrier* b : {&start_, &inner_, &end_}) b->reset(threads);
+  for (int t = 1; t < threads; ++t) workers_.emplace_back(&ThreadTeam::work, this, t);
+}
+
+void ThreadTeam::work(int t) {
+  inRegion = this;
+  while (true) {
+    start_.wait();
+    if (stop_) return;
+    (*body_)(t, size_);
+    end_.wait();
+  }
+}
+
+void ThreadTeam::run(int threads, const std::function<void(int, int)>& body) {
+  if (threads <= 1) {
+    ThreadTeam* outer = inRegion;
+    inRegion = nullptr;  // sync() on one thread waits for nobody
+    body(0, 1);
+    inRegion = outer;
+    return;
+  }
+  ThreadTeam& team = mine();
+  team.resize(threads);
+  team.body_ = &body;
+  inRegion = &team;
+  team.start_.wait();
+  body(0, threads);
+  team.end_.wait();
+  inRegion = nullptr;
+}
+
+void ThreadTeam::sync() {
+  if (inRegion) inRegion->inner_.wait();
+}
+
+}  // namespace shearlab
