@@ -1,4 +1,5 @@
-# shearlab_engine: the physics, no GL, no JSON; Eigen and OpenMP only.
+# shearlab_engine: the physics, no GL, no JSON; Eigen, and OpenMP only to count the cores
+# (omp_get_max_threads honours OMP_NUM_THREADS); its threads are engine/physics/thread_team.
 add_library(shearlab_engine STATIC
   analysis/gap_profiles.cc
   analysis/rigidity.cc

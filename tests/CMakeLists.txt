@@ -29,6 +29,7 @@ add_executable(shearlab_tests
   test_schedule.cc
   test_estimate.cc
   test_stability.cc
+  test_thread_team.cc
   test_time_step.cc
   test_startup.cc
   test_steady_state.cc
