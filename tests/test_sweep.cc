@@ -15,12 +15,12 @@ using nlohmann::json;
 namespace fs = std::filesystem;
 
 const char kFourPoints[] = R"({"preset": "%s/presets/demo.json",
-  "set": {"N": 100, "strain": 3, "checkpoint_seconds": 1},
+  "set": {"N": 100, "strain": %g, "checkpoint_seconds": 1},
   "grid": {"mu_p": [0, 1], "J": [0.1, 0.03]}})";
 
-std::string sweepFile(const std::string& dir, const std::string& extra = "") {
+std::string sweepFile(const std::string& dir, const std::string& extra = "", double strain = 3) {
   char text[1024];
-  std::snprintf(text, sizeof text, kFourPoints, SHEARLAB_SOURCE_DIR);
+  std::snprintf(text, sizeof text, kFourPoints, SHEARLAB_SOURCE_DIR, strain);
   std::string s = text;
   if (!extra.empty()) s.insert(s.rfind('}'), ", " + extra);
   const std::string file = dir + "/sweep.json";
@@ -35,14 +35,17 @@ json tableOf(const std::string& dir) {
   return t;
 }
 
+json uninterruptedTable(const std::string& name, double strain) {
+  const std::string dir = cli::scratchDir(name);
+  const auto r =
+      cli::run({"sweep", sweepFile(dir, "", strain), "--out", dir + "/out", "--jobs", "2"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  return tableOf(dir + "/out");
+}
+
 // One uninterrupted sweep, the reference the other tests compare with.
 const json& reference() {
-  static const json table = [] {
-    const std::string dir = cli::scratchDir("sweep_reference");
-    const auto r = cli::run({"sweep", sweepFile(dir), "--out", dir + "/out", "--jobs", "2"});
-    EXPECT_EQ(r.code, 0) << r.err;
-    return tableOf(dir + "/out");
-  }();
+  static const json table = uninterruptedTable("sweep_reference", 3);
   return table;
 }
 
@@ -106,8 +109,11 @@ TEST(Sweep, TableHasEveryColumnAndContactDissipationGrowsWithFriction) {
 }
 
 TEST(Sweep, StoppedMidwayAndRunAgainGivesTheSameTable) {
+  // Ten times the reference's strain: at 3 a point ran ~0.1 s, and under load it ended before
+  // the stop below reached it (CI-like load, 2026-12-17).
+  constexpr double kStrain = 30;
   const std::string dir = cli::scratchDir("sweep_resume");
-  const std::string file = sweepFile(dir);
+  const std::string file = sweepFile(dir, "", kStrain);
   const pid_t pid =
       cli::start({"sweep", file, "--out", dir + "/out", "--jobs", "1"}, dir + "/first.err");
   // Stop it while the second point runs: that run checkpoints as it stops.
@@ -121,7 +127,7 @@ TEST(Sweep, StoppedMidwayAndRunAgainGivesTheSameTable) {
   const auto again = cli::run({"sweep", file, "--out", dir + "/out", "--jobs", "2"});
   ASSERT_EQ(again.code, 0) << again.err;
   EXPECT_NE(again.err.find("resumed"), std::string::npos) << again.err;
-  EXPECT_EQ(tableOf(dir + "/out"), reference());
+  EXPECT_EQ(tableOf(dir + "/out"), uninterruptedTable("sweep_resume_reference", kStrain));
 }
 
 TEST(Sweep, AFailedPointIsReportedAndTheOthersFinish) {

@@ -1,6 +1,6 @@
 // The engine's thread team: every member runs once per run, sync() orders what each wrote
-// before it against what the others read after it, and teams of changing size, nested
-// one-thread runs and teams of two calling threads at once each keep their own members.
+// before it against what the others read after it; teams of changing size, runs nested in a
+// body (on one thread) and teams of two calling threads at once each keep their own members.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -47,6 +47,24 @@ TEST(ThreadTeam, AOneThreadRunInsideATeamRunsOnItsCaller) {
   });
   EXPECT_EQ(inner[0], 1);
   EXPECT_EQ(inner[1], 1);
+}
+
+TEST(ThreadTeam, ARunOfTwoInsideATeamTakesOneThreadAndTheTeamGoesOn) {
+  std::vector<int> slot(2, -1), inner(2, 0);
+  bool stale = false;
+  for (int round = 0; round < 200; ++round) {
+    ThreadTeam::run(2, [&](int t, int) {
+      ThreadTeam::run(2, [&](int u, int U) { inner[t] += (u == 0 && U == 1) ? 1 : 100; });
+      slot[t] = round;
+      ThreadTeam::sync();  // the outer barrier, on both members, after the nested run
+      if (slot[1 - t] != round) stale = true;
+      ThreadTeam::sync();
+    });
+  }
+  EXPECT_FALSE(stale);
+  EXPECT_EQ(inner[0], 200);
+  EXPECT_EQ(inner[1], 200);
+  EXPECT_EQ(roundsSeenWrong(2, 100), 0) << "the team works after nested runs";
 }
 
 TEST(ThreadTeam, TwoCallingThreadsHaveTeamsOfTheirOwn) {

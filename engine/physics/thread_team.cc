@@ -7,6 +7,18 @@ namespace shearlab {
 namespace {
 // The team whose region this thread is running (its own, or the one it works for).
 thread_local ThreadTeam* inRegion = nullptr;
+// Whether this thread is inside a body: a run there takes one thread (as OpenMP does with
+// nesting off), since its own team, or the one it works for, is busy.
+thread_local bool inBody = false;
+
+// A body that throws ends the process, as on OpenMP: it would leave the team's barriers
+// waiting for a member that left.
+void invoke(const std::function<void(int, int)>& body, int t, int T) noexcept {
+  const bool outer = inBody;
+  inBody = true;
+  body(t, T);
+  inBody = outer;
+}
 constexpr auto kSpin = std::chrono::microseconds(20);
 }  // namespace
 
@@ -52,7 +64,15 @@ void ThreadTeam::resize(int threads) {
   }
   size_ = threads;
   for (SpinThenSleepBarrier* b : {&start_, &inner_, &end_}) b->reset(threads);
-  for (int t = 1; t < threads; ++t) workers_.emplace_back(&ThreadTeam::work, this, t);
+  try {
+    for (int t = 1; t < threads; ++t) workers_.emplace_back(&ThreadTeam::work, this, t);
+  } catch (...) {  // no thread to be had: release those started, and stay one thread
+    for (SpinThenSleepBarrier* b : {&start_, &inner_, &end_})
+      b->reset(static_cast<int>(workers_.size()) + 1);
+    size_ = static_cast<int>(workers_.size()) + 1;
+    resize(1);
+    throw;
+  }
 }
 
 void ThreadTeam::work(int t) {
@@ -60,16 +80,16 @@ void ThreadTeam::work(int t) {
   while (true) {
     start_.wait();
     if (stop_) return;
-    (*body_)(t, size_);
+    invoke(*body_, t, size_);
     end_.wait();
   }
 }
 
 void ThreadTeam::run(int threads, const std::function<void(int, int)>& body) {
-  if (threads <= 1) {
+  if (threads <= 1 || inBody) {
     ThreadTeam* outer = inRegion;
     inRegion = nullptr;  // sync() on one thread waits for nobody
-    body(0, 1);
+    invoke(body, 0, 1);
     inRegion = outer;
     return;
   }
@@ -78,7 +98,7 @@ void ThreadTeam::run(int threads, const std::function<void(int, int)>& body) {
   team.body_ = &body;
   inRegion = &team;
   team.start_.wait();
-  body(0, threads);
+  invoke(body, 0, threads);
   team.end_.wait();
   inRegion = nullptr;
 }

@@ -21,11 +21,11 @@ namespace shearlab {
 // All `count` threads wait until each has arrived; reusable.
 class SpinThenSleepBarrier {
  public:
-  void reset(int count) { count_ = count; }
+  void reset(int count) { count_.store(count, std::memory_order_relaxed); }
   void wait();
 
  private:
-  int count_ = 1;
+  std::atomic<int> count_{1};
   std::atomic<int> arrived_{0};
   std::atomic<uint32_t> generation_{0};
   std::mutex mutex_;
@@ -35,7 +35,8 @@ class SpinThenSleepBarrier {
 class ThreadTeam {
  public:
   // body(t, T) on T = threads threads, the caller being t = 0; returns when all have finished.
-  // Inside body, sync() waits for the whole team.
+  // Inside body, sync() waits for the whole team: every member must call it equally often.
+  // A run inside a body takes one thread; a body that throws ends the process.
   static void run(int threads, const std::function<void(int t, int T)>& body);
   static void sync();
 
