@@ -19,7 +19,18 @@ void invoke(const std::function<void(int, int)>& body, int t, int T) noexcept {
   body(t, T);
   inBody = outer;
 }
+// Spin, then sleep; never sched_yield: beside three busy processes a spin that yielded made a
+// two-thread step at N = 4,000 take 5-8 ms (each yield handed the core to a busy process for
+// its time slice), a spin that sleeps 0.27 ms, one thread 0.19 ms (docs/benchmarks.md).
 constexpr auto kSpin = std::chrono::microseconds(20);
+
+inline void cpuRelax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#elif defined(__aarch64__)
+  asm volatile("yield");
+#endif
+}
 }  // namespace
 
 void SpinThenSleepBarrier::wait() {
@@ -34,11 +45,13 @@ void SpinThenSleepBarrier::wait() {
     return;
   }
   auto passed = [&] { return generation_.load(std::memory_order_acquire) != generation; };
-  const auto until = std::chrono::steady_clock::now() + kSpin;
-  while (std::chrono::steady_clock::now() < until) {
-    for (int k = 0; k < 32; ++k)
+  const auto start = std::chrono::steady_clock::now();
+  const auto until = start + kSpin;
+  for (auto now = start; now < until; now = std::chrono::steady_clock::now()) {
+    for (int k = 0; k < 32; ++k) {
       if (passed()) return;
-    std::this_thread::yield();  // a partner without a core of its own gets this one
+      cpuRelax();
+    }
   }
   std::unique_lock<std::mutex> lock(mutex_);
   wake_.wait(lock, passed);

@@ -2,8 +2,9 @@
 // barrier for up to 300,000 rounds before it sleeps, and its idle workers spin between
 // regions, so on a machine shared with other work each barrier waited out a time slice: two
 // threads beside other load ran a test 7-13x slower than with OMP_WAIT_POLICY=passive
-// (docs/benchmarks.md "What limits two threads"). This team spins about 20 microseconds,
-// yielding, and then sleeps.
+// (docs/benchmarks.md "What limits two threads"). This team spins about 20 microseconds and
+// then sleeps on a condition variable, whose wake-up the scheduler serves ahead of busy
+// processes.
 //
 // Each calling thread owns its own team (thread_local), started at its first run on more than
 // one thread, so two simulations stepping on two engine threads never share workers.
