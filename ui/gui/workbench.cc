@@ -274,7 +274,11 @@ void Workbench::frame() {
   const RenderOptions options = view_.renderOptions();
   // A redraw at most every `cost` after the last one: drawing never takes more than half the
   // window's time, so panels and the mouse stay responsive on a software GL at 20,000 disks.
-  if (now >= nextRedrawAt_ && cache_->begin(viewKey(*snap), a.view.width, a.view.height)) {
+  // A screenshot waits for no throttle: it shows what the settings show now (a script's
+  // `color` then `screenshot` caught the previous mode under load).
+  const bool current = !screenshotPath_.empty();
+  if ((now >= nextRedrawAt_ || current) &&
+      cache_->begin(viewKey(*snap), a.view.width, a.view.height)) {
     renderer_->draw(*snap, *mode_, options,
                     Viewport{0, 0, a.view.width, a.view.height, a.view.width, a.view.height});
     glFinish();  // what it cost, not what was queued
