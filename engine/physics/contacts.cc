@@ -185,8 +185,7 @@ void computeT(State& s, NeighborList& nl, const ContactLaw& law, double dt, bool
   // the same thread did the row below, the chunk's first row after the barrier.
   auto rowFn = previousValid ? contactRow<Friction, true> : contactRow<Friction, false>;
   ThreadTeam::run(threads, [&](int t, int T) {
-    const int first = static_cast<int>(static_cast<int64_t>(rows) * t / T);
-    const int last = static_cast<int>(static_cast<int64_t>(rows) * (t + 1) / T);
+    const auto [first, last] = ThreadTeam::share(rows, t, T);
     for (int r = first; r < last; ++r) {
       rowFn(K, nl.rowStart[r], nl.rowStart[r + 1], rowPower[r]);
       if (r > first) gatherRow<Friction>(K, nl.rowStart[r], nl.rowStart[r + 1]);

@@ -80,8 +80,8 @@ void integrateAll(State& s, const NeighborList& nl, const AffineFlow& flow, doub
   std::vector<RowResult> row(rows);
   const double sinceBuild = s.time + dt - nl.time0;
   ThreadTeam::run(threads, [&](int t, int T) {  // each row's result is its own: any split
-    const int last = static_cast<int>(static_cast<int64_t>(rows) * (t + 1) / T);
-    for (int r = static_cast<int>(static_cast<int64_t>(rows) * t / T); r < last; ++r)
+    const auto [first, last] = ThreadTeam::share(rows, t, T);
+    for (int r = first; r < last; ++r)
       integrateRow<Friction, Capped>(s, nl, flow, dt, cap, sinceBuild, nl.rowStart[r],
                                      nl.rowStart[r + 1], row[r]);
   });

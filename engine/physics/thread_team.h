@@ -41,6 +41,15 @@ class ThreadTeam {
   static void run(int threads, const std::function<void(int t, int T)>& body);
   static void sync();
 
+  // Member t's share of n items split evenly among T: contiguous, in order, covering [0, n).
+  struct Share {
+    int begin, end;
+  };
+  static Share share(int n, int t, int T) {
+    return {static_cast<int>(static_cast<int64_t>(n) * t / T),
+            static_cast<int>(static_cast<int64_t>(n) * (t + 1) / T)};
+  }
+
   ~ThreadTeam();
 
  private:
