@@ -88,6 +88,7 @@ void OverdampedImplicit::collectContacts(const State& s, const NeighborList& nl,
 
 void OverdampedImplicit::applyContactStates(const StepInputs& in) {
   b_ = forces_;
+  touchingFreePairs_.clear();
   const double knDt = in.law.kn * in.dt, ktDt = in.law.kt * in.dt, mu = in.law.mu;
   const bool friction = in.law.friction();
   for (ContactRows& c : contacts_) {
@@ -110,11 +111,12 @@ void OverdampedImplicit::applyContactStates(const StepInputs& in) {
     }
     for (int32_t r = c.first; r < c.first + c.count; ++r)
       b_[rows_[r].dof] += rows_[r].normal * dfn + rows_[r].tangential * dft;
-    if (c.freePair >= 0) freePairs_[c.freePair].knDt = c.knDt, freePairs_[c.freePair].ktDt = c.ktDt;
+    if (c.freePair >= 0 && c.knDt != 0) {  // in contacts_' order, as freePairs_
+      FreePair f = freePairs_[c.freePair];
+      f.knDt = c.knDt, f.ktDt = c.ktDt;
+      touchingFreePairs_.push_back(f);
+    }
   }
-  touchingFreePairs_.clear();
-  for (const FreePair& f : freePairs_)
-    if (f.knDt != 0) touchingFreePairs_.push_back(f);
 }
 
 // The force pass's own tests, taken at the end of the step, so that the next force pass
