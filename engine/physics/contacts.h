@@ -24,7 +24,21 @@ struct ContactPower {
     normal += o.normal, sliding += o.sliding, rolling += o.rolling;
     return *this;
   }
+  ContactPower& operator-=(const ContactPower& o) {
+    normal -= o.normal, sliding -= o.sliding, rolling -= o.rolling;
+    return *this;
+  }
+  ContactPower& operator*=(double factor) {
+    normal *= factor, sliding *= factor, rolling *= factor;
+    return *this;
+  }
 };
+inline ContactPower operator-(ContactPower a, const ContactPower& b) {
+  return a -= b;
+}
+inline ContactPower operator*(ContactPower a, double factor) {
+  return a *= factor;
+}
 
 // Relative velocity of j's contact point with respect to i's, along n and t = (-n_y, n_x).
 struct RelativeVelocity {

@@ -13,14 +13,6 @@
 
 namespace shearlab {
 namespace {
-ContactPower minus(ContactPower a, const ContactPower& b) {
-  a.normal -= b.normal, a.sliding -= b.sliding, a.rolling -= b.rolling;
-  return a;
-}
-ContactPower scaled(ContactPower a, double factor) {
-  a.normal *= factor, a.sliding *= factor, a.rolling *= factor;
-  return a;
-}
 constexpr int64_t kPrepCheckEvery = 100;
 // Power iterations of the adaptive explicit step's stiffest mode: per step of the scene's dt
 // from the last step's mode, and from a random start.
@@ -347,7 +339,7 @@ void Simulation::shearSubstep(double dt, double weight, bool preshear, StepRecor
   r.maxMove = r.maxSpeed * dt;
   maxDisp2_ = r.maxDisp2;
   // The lagged contact power belongs to the substep before, weighted by its share.
-  const ContactPower lagged = scaled(r.previousContacts, lastWeight_);
+  const ContactPower lagged = r.previousContacts * lastWeight_;
   if (countLagged_) contactsLagged_ += lagged;
   countLagged_ = true;
   lastWeight_ = weight;
@@ -374,8 +366,9 @@ void Simulation::shearSubstep(double dt, double weight, bool preshear, StepRecor
 // with the disks once the pre-shear (whose affine barostat keeps it soft) is over.
 double Simulation::shearStiffestRate() {
   const double wallDrag = inPreshear() ? 0.0 : state_.walls.drag;
-  iterateStiffestMode(state_, neighbors_, law_, dragWeights(state_, law_.friction(), wallDrag),
-                      kWarmModeIterations, kColdModeIterations, shearMode_);
+  fillDragWeights(state_, law_.friction(), wallDrag, 0.0, 1.0, shearWeights_);
+  iterateStiffestMode(state_, neighbors_, law_, shearWeights_, kWarmModeIterations,
+                      kColdModeIterations, shearMode_);
   return std::max(shearMode_.lambda, shearMode_.diagonal);
 }
 
@@ -386,7 +379,7 @@ bool Simulation::sampleDue() const {
 
 const Sample& Simulation::takeSample() {
   ContactPower exact = contactsLagged_;
-  exact += scaled(lastStepContactPower(), lastWeight_);
+  exact += lastStepContactPower() * lastWeight_;
   // Positions go back by the last (sub)step to where the velocities belong.
   SampleInputs in{&state_,           &neighbors_, law_.kn,           law_.friction(),
                   scene_.gammaDot(), lastDt_,     scene_.bulk_margin};
@@ -395,7 +388,7 @@ const Sample& Simulation::takeSample() {
   if (scene_.inertial()) in.density = scene_.density;
   in.implicitStep = scene_.implicit();
   const double previousStrain = samples_.empty() ? 0.0 : samples_.back().strain;
-  samples_.push_back(measureSample(in, interval_, minus(exact, contactsAtSample_)));
+  samples_.push_back(measureSample(in, interval_, exact - contactsAtSample_));
   if (rigidityDue(previousStrain)) {
     const RigidityResult r = analyseRigidity(rigidityInput(state_, neighbors_, law_.friction()));
     Sample& s = samples_.back();

@@ -143,6 +143,7 @@ class Simulation {
   double lastSpeed_ = 0;    // its fastest contact point, for the next substep's bound; < 0: unknown
   int substeps_ = 0;        // in the last shear step (not checkpointed: progress only)
   StiffestMode shearMode_;  // the adaptive explicit step's warm start
+  ModeWeights shearWeights_;  // its drag weights, refilled each step in the same memory
   StepRecord last_;
   int64_t prepSteps_ = 0;   // all preparation steps
   int64_t phaseSteps_ = 0;  // steps in the current preparation phase

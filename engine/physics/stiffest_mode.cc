@@ -12,13 +12,13 @@ namespace shearlab {
 namespace {
 // The largest diagonal entry of D^-1/2 K D^-1/2: k_n b_n^2 + k_t b_t^2 per degree of freedom.
 double largestDiagonal(const State& s, const NeighborList& nl, const ContactLaw& law,
-                       const ModeWeights& weights, bool friction) {
+                       const ModeWeights& weights, bool friction, std::vector<double>& diagonal) {
   const Particles& p = s.p;
   const size_t n = p.size(), wall = 3 * n;
   const auto topWall = static_cast<uint8_t>(Kind::TopWall);
   const std::vector<double>&wt = weights.translation, &wr = weights.rotation;
   const double ww = weights.wall;
-  std::vector<double> diagonal(3 * n + 1, 0.0);
+  diagonal.assign(3 * n + 1, 0.0);
   for (size_t i = 0; i + 1 < nl.start.size(); ++i)
     for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
       const PairState& pk = nl.pairs[k];
@@ -41,8 +41,14 @@ double largestDiagonal(const State& s, const NeighborList& nl, const ContactLaw&
 }  // namespace
 
 ModeWeights dragWeights(const State& s, bool rotation, double wallDrag, double rho, double dt) {
-  const Particles& p = s.p;
   ModeWeights w;
+  fillDragWeights(s, rotation, wallDrag, rho, dt, w);
+  return w;
+}
+
+void fillDragWeights(const State& s, bool rotation, double wallDrag, double rho, double dt,
+                     ModeWeights& w) {
+  const Particles& p = s.p;
   w.translation.assign(p.size(), 0.0);
   w.rotation.assign(p.size(), 0.0);
   for (size_t i = 0; i < p.size(); ++i)
@@ -53,7 +59,6 @@ ModeWeights dragWeights(const State& s, bool rotation, double wallDrag, double r
             1 / std::sqrt(rotationalDrag(p.R[i]) + 2 * diskMomentOfInertia(rho, p.R[i]) / dt);
     }
   w.wall = wallDrag > 0 ? 1 / std::sqrt(wallDrag) : 0.0;
-  return w;
 }
 
 void iterateStiffestMode(const State& s, const NeighborList& nl, const ContactLaw& law,
@@ -67,7 +72,9 @@ void iterateStiffestMode(const State& s, const NeighborList& nl, const ContactLa
   const double ww = weights.wall;
 
   // Work in grain order; the mode is kept by id.
-  std::vector<double> v(3 * n + 1, 0.0), g(3 * n + 1, 0.0);
+  std::vector<double>&v = mode.work, &g = mode.gradient;
+  v.assign(3 * n + 1, 0.0);
+  g.assign(3 * n + 1, 0.0);
   double warm = 0;
   if (mode.vector.size() == v.size() && mode.friction == friction) {
     for (size_t i = 0; i < n; ++i)
@@ -96,7 +103,7 @@ void iterateStiffestMode(const State& s, const NeighborList& nl, const ContactLa
   mode.lambda = 0;
   mode.wallShare = 0;
   mode.friction = friction;
-  mode.diagonal = largestDiagonal(s, nl, law, weights, friction);
+  mode.diagonal = largestDiagonal(s, nl, law, weights, friction, mode.diagonals);
   for (int it = 0; it < iterations; ++it) {
     double norm = 0;
     for (double x : v) norm += x * x;

@@ -29,6 +29,9 @@ struct StiffestMode {
   // The mode by grain id (3 per grain: x, y, rotation, then the wall), to warm-start the next
   // estimate: grains are reordered at neighbour rebuilds, their ids are not.
   std::vector<double> vector;
+  // Reused between calls (not state): the adaptive step estimates once per step, and fresh
+  // buffers of 3 N doubles each time were allocations, above 128 kB fresh pages from the kernel.
+  std::vector<double> work, gradient, diagonals;
 };
 
 // `mode.vector` is the start, refined by `warmIterations`; a fixed random start, refined by
@@ -45,5 +48,8 @@ void iterateStiffestMode(const State& s, const NeighborList& nl, const ContactLa
 // (2 I / dt for rotation); rho = 0 is the overdamped step.
 ModeWeights dragWeights(const State& s, bool rotation, double wallDrag, double rho = 0,
                         double dt = 1);
+// The same into `w`, reusing its memory.
+void fillDragWeights(const State& s, bool rotation, double wallDrag, double rho, double dt,
+                     ModeWeights& w);
 
 }  // namespace shearlab
