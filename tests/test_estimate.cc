@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -95,7 +96,7 @@ TEST(Estimate, TheCommandPrintsStepsTimeAndMemoryForAPresetByName) {
 }
 
 TEST(Estimate, SystematicsInterpolateTheAccuracyMap) {
-  const auto& delta = accuracyMapDelta();
+  const auto& delta = accuracyMaps()[0].delta;
   // At a measured setting, the measured difference; at the reference or finer, none.
   const Offset at = offsetFromMap(delta, 1e-3);
   EXPECT_TRUE(at.inMap);
@@ -107,9 +108,10 @@ TEST(Estimate, SystematicsInterpolateTheAccuracyMap) {
               1e-12);
   EXPECT_FALSE(offsetFromMap(delta, 0.05).inMap);
   // N runs the other way: fewer disks move away from the 4,000-disk reference.
-  EXPECT_DOUBLE_EQ(offsetFromMap(accuracyMapN(), 8000).phi, 0.0);
-  EXPECT_GT(offsetFromMap(accuracyMapN(), 500).phi, 0.0);
-  EXPECT_FALSE(offsetFromMap(accuracyMapN(), 100).inMap);
+  const auto& n = accuracyMaps()[0].n;
+  EXPECT_DOUBLE_EQ(offsetFromMap(n, 8000).phi, 0.0);
+  EXPECT_GT(offsetFromMap(n, 500).phi, 0.0);
+  EXPECT_FALSE(offsetFromMap(n, 100).inMap);
 }
 
 TEST(Estimate, SystematicsLineNamesEachKnobsOffset) {
@@ -126,26 +128,45 @@ TEST(Estimate, SystematicsLineNamesEachKnobsOffset) {
   EXPECT_NE(describeSystematics(sc).find("dt_factor 0.5: beyond the map"), std::string::npos);
 }
 
-TEST(Estimate, SystematicsTableIsTheAccuracyMapsJson) {
-  // The table in engine/run/systematics.cc must be the one docs/accuracy.md shows.
-  std::ifstream in(std::string(SHEARLAB_SOURCE_DIR) + "/docs/images/accuracy-quick/accuracy.json");
-  ASSERT_TRUE(in) << "docs/images/accuracy-quick/accuracy.json";
-  const nlohmann::json map = nlohmann::json::parse(in);
-  auto check = [&](const char* knob, const std::vector<MapPoint>& table) {
-    ASSERT_EQ(map.at(knob).size(), table.size()) << knob;
-    for (const MapPoint& point : table) {
-      bool found = false;
-      for (const auto& row : map.at(knob))
-        if (std::stod(row.at("setting").get<std::string>()) == point.setting) {
-          found = true;
-          EXPECT_DOUBLE_EQ(row.at("mu").at("mean").get<double>(), point.mu) << knob;
-          EXPECT_DOUBLE_EQ(row.at("phi").at("mean").get<double>(), point.phi) << knob;
-        }
-      EXPECT_TRUE(found) << knob << " " << point.setting;
-    }
-  };
-  check("Delta", accuracyMapDelta());
-  check("N", accuracyMapN());
+TEST(Estimate, FrictionlessScenesReadTheFrictionlessMapWithItsTimeStepRow) {
+  Scene sc;  // Delta 1e-3, dt_factor 0.1, N 1,000
+  sc.mu_p = 0;
+  const AccuracyMap& map = accuracyMapFor(sc);
+  EXPECT_EQ(&map, &accuracyMaps()[1]);
+  const std::string m = describeSystematics(sc);
+  EXPECT_NE(m.find("(mu_p 0, J 1e-2"), std::string::npos) << m;
+  // The row's measured phi at 0.1 against its 0.05 reference, to the printed digits.
+  char expected[64];
+  std::snprintf(expected, sizeof expected, "dt_factor 0.1: phi %+.4f",
+                map.dtFactor[1].phi - map.dtFactor[0].phi);
+  EXPECT_NE(m.find(expected), std::string::npos) << m;
+  sc.mu_p = 0.01;  // any friction: the frictional map, whose dt_factor row resolved no trend
+  EXPECT_NE(describeSystematics(sc).find("dt_factor 0.1: no effect resolved"), std::string::npos);
+}
+
+TEST(Estimate, SystematicsTablesAreTheAccuracyMapsJson) {
+  // The tables in engine/run/systematics.cc must be the ones docs/accuracy.md shows.
+  for (const AccuracyMap& map : accuracyMaps()) {
+    std::ifstream in(std::string(SHEARLAB_SOURCE_DIR) + "/" + map.json);
+    ASSERT_TRUE(in) << map.json;
+    const nlohmann::json json = nlohmann::json::parse(in);
+    auto check = [&](const char* knob, const std::vector<MapPoint>& table) {
+      ASSERT_EQ(json.at(knob).size(), table.size()) << map.json << " " << knob;
+      for (const MapPoint& point : table) {
+        bool found = false;
+        for (const auto& row : json.at(knob))
+          if (std::stod(row.at("setting").get<std::string>()) == point.setting) {
+            found = true;
+            EXPECT_DOUBLE_EQ(row.at("mu").at("mean").get<double>(), point.mu) << knob;
+            EXPECT_DOUBLE_EQ(row.at("phi").at("mean").get<double>(), point.phi) << knob;
+          }
+        EXPECT_TRUE(found) << map.json << " " << knob << " " << point.setting;
+      }
+    };
+    check("Delta", map.delta);
+    check("N", map.n);
+    if (!map.dtFactor.empty()) check("dt_factor", map.dtFactor);
+  }
 }
 
 }  // namespace

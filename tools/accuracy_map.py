@@ -66,21 +66,43 @@ def per_step(row):
     return " (steps of dt)" if adaptive(row) else ""
 
 
+def stiffness(row):
+    """', Delta X' where an integrator's point also moves the stiffness (the implicit Delta row)."""
+    v = row.get("Delta", "")
+    if v == "" or math.isclose(number(v), DEFAULTS["Delta"], rel_tol=1e-9):
+        return ""
+    return f", Delta {v}"
+
+
 def setting(row, knob):
     if knob == "integrator":
-        kind = row.get("integrator", "") or DEFAULTS["integrator"]
-        if kind == "inertial":
-            return f"inertial, rho = {row.get('density', '?')}"
-        name = {"overdamped_explicit": "explicit", "overdamped_implicit": "implicit"}.get(kind, kind)
-        if not adaptive(row):
-            return DEFAULTS["integrator"] if kind == DEFAULTS["integrator"] else \
-                f"{name}, dt_factor {row.get('dt_factor', '') or DEFAULTS['dt_factor']}"
-        bound = (f"displacement {row.get('adaptive_displacement', '') or 0.5}"
-                 if kind == "overdamped_implicit" else
-                 f"dt lambda_max <= {row.get('adaptive_stability', '') or 1}")
-        return f"{name} adaptive, dt_factor {row.get('dt_factor', '')} the longest, {bound}"
+        return integrator_setting(row) + stiffness(row)
     v = row.get(knob, "")
     return v if v != "" else str(DEFAULTS[knob])
+
+
+def integrator_setting(row):
+    kind = row.get("integrator", "") or DEFAULTS["integrator"]
+    if kind == "inertial":
+        return f"inertial, rho = {row.get('density', '?')}"
+    name = {"overdamped_explicit": "explicit", "overdamped_implicit": "implicit"}.get(kind, kind)
+    if not adaptive(row):
+        return DEFAULTS["integrator"] if kind == DEFAULTS["integrator"] else \
+            f"{name}, dt_factor {row.get('dt_factor', '') or DEFAULTS['dt_factor']}"
+    bound = (f"displacement {row.get('adaptive_displacement', '') or 0.5}"
+             if kind == "overdamped_implicit" else
+             f"dt lambda_max <= {row.get('adaptive_stability', '') or 1}")
+    return f"{name} adaptive, dt_factor {row.get('dt_factor', '')} the longest, {bound}"
+
+
+def explicit_at_stiffness(row, base, delta_points):
+    """The integrator's reference: the default explicit step at the row's Delta."""
+    if not stiffness(row):
+        return base
+    match = [r for r in delta_points if math.isclose(number(r["Delta"]), number(row["Delta"]), rel_tol=1e-9)]
+    if not match:
+        sys.exit(f"accuracy_map: {setting(row, 'integrator')} needs the explicit point at its Delta")
+    return match[0]
 
 
 def main(argv):
@@ -112,8 +134,10 @@ def main(argv):
         group = knobs.get(knob)
         if not group:
             continue
-        if knob in ("integrator", "seed"):
+        if knob == "seed":
             ref = base
+        elif knob == "integrator":
+            ref = None  # per point: the explicit step at the point's stiffness (below)
         else:
             pick = FINEST[knob]
             target = pick(number(setting(r, knob)) for r in group)
@@ -121,6 +145,8 @@ def main(argv):
         group.sort(key=lambda r: (r is not base) if knob == "integrator" else number(setting(r, knob)))
         result[knob] = []
         for r in group:
+            if knob == "integrator":
+                ref = explicit_at_stiffness(r, base, knobs.get("Delta", []))
             entry = {"setting": setting(r, knob), "steady": r["steady"], "reference": r is ref,
                      "wall_seconds": number(r["wall_seconds"]),
                      "particle_steps_per_s": number(r["particle_steps"]) / number(r["wall_seconds"])}

@@ -6,19 +6,40 @@
 namespace shearlab {
 namespace {
 
-// tools/accuracy_map.py's table of `shearlab sweep presets/sweep-accuracy-quick.json`
-// (docs/images/accuracy-quick/accuracy.json; tests/test_estimate.cc checks they agree).
-const std::vector<MapPoint> kDelta = {{1e-4, 0.7032865583, 0.7189440359},
-                                      {3e-4, 0.716584352, 0.7222353655},
-                                      {1e-3, 0.7298539213, 0.7250123913},
-                                      {3e-3, 0.6190128006, 0.7302212828},
-                                      {1e-2, 0.6540587283, 0.7478255898}};
-const std::vector<MapPoint> kN = {{4000, 0.753917592, 0.7227050347},
-                                  {1000, 0.7298539213, 0.7250123913},
-                                  {250, 0.6581054466, 0.7282455202}};
-// The yardstick: the scatter between seeds 7, 8 and 9 of the same scene.
-constexpr double kSeedScatterMu = 0.02, kSeedScatterPhi = 0.0008;
-// dt_factor: no trend resolved between these (phi within 0.004, mu within its error bars).
+// tools/accuracy_map.py's tables of `shearlab sweep presets/sweep-accuracy-quick.json` and
+// `... sweep-accuracy-frictionless.json` (their accuracy.json files; tests/test_estimate.cc
+// checks they agree).
+const std::vector<AccuracyMap> kMaps = {
+    {"mu_p 0.5, J 1e-2, 1,000 disks",
+     "docs/images/accuracy-quick/accuracy.json",
+     {{1e-4, 0.7032865583, 0.7189440359},
+      {3e-4, 0.716584352, 0.7222353655},
+      {1e-3, 0.7298539213, 0.7250123913},
+      {3e-3, 0.6190128006, 0.7302212828},
+      {1e-2, 0.6540587283, 0.7478255898}},
+     {{4000, 0.753917592, 0.7227050347},
+      {1000, 0.7298539213, 0.7250123913},
+      {250, 0.6581054466, 0.7282455202}},
+     {},  // phi within 0.004 between 0.05 and 0.3, not monotonic; mu within its error bars
+     0.02,
+     0.0008},
+    {"mu_p 0, J 1e-2, 1,000 disks",
+     "docs/images/accuracy-frictionless/accuracy.json",
+     {{1e-4, 0.394581196, 0.7958022517},
+      {3e-4, 0.3806413828, 0.7952044842},
+      {1e-3, 0.383870598, 0.7967192713},
+      {3e-3, 0.3705905276, 0.8017526825},
+      {1e-2, 0.3332631222, 0.8172826694}},
+     {{4000, 0.4725000812, 0.7992867321},
+      {1000, 0.383870598, 0.7967192713},
+      {250, 0.4912875435, 0.7958179002}},
+     {{0.05, 0.3389485726, 0.7987315913},
+      {0.1, 0.383870598, 0.7967192713},
+      {0.2, 0.3868281979, 0.7956045449},
+      {0.3, 0.3343860729, 0.795017143}},
+     0.04,
+     0.0004}};
+// dt_factor where a map has no trend: the range its row measured.
 constexpr double kDtFactorMin = 0.05, kDtFactorMax = 0.3;
 
 std::string signedNumber(double v, const char* format) {
@@ -29,11 +50,12 @@ std::string signedNumber(double v, const char* format) {
 
 }  // namespace
 
-const std::vector<MapPoint>& accuracyMapDelta() {
-  return kDelta;
+const std::vector<AccuracyMap>& accuracyMaps() {
+  return kMaps;
 }
-const std::vector<MapPoint>& accuracyMapN() {
-  return kN;
+
+const AccuracyMap& accuracyMapFor(const Scene& s) {
+  return s.mu_p > 0 ? kMaps[0] : kMaps[1];
 }
 
 Offset offsetFromMap(const std::vector<MapPoint>& map, double setting) {
@@ -55,26 +77,27 @@ Offset offsetFromMap(const std::vector<MapPoint>& map, double setting) {
 }
 
 std::string describeSystematics(const Scene& s) {
-  std::string m =
-      "systematic error from the accuracy map (mu_p 0.5, J 1e-2, 1,000 disks; docs/accuracy.md; "
-      "seed scatter";
+  const AccuracyMap& map = accuracyMapFor(s);
+  std::string m = std::string("systematic error from the accuracy map (") + map.scene +
+                  "; docs/accuracy.md; seed scatter";
   char buf[160];
-  std::snprintf(buf, sizeof buf, " mu %.2f, phi %.4f): ", kSeedScatterMu, kSeedScatterPhi);
+  std::snprintf(buf, sizeof buf, " mu %.2f, phi %.4f): ", map.seedScatterMu, map.seedScatterPhi);
   m += buf;
-  const Offset d = offsetFromMap(kDelta, s.Delta);
+  const Offset d = offsetFromMap(map.delta, s.Delta);
   if (!d.inMap)
     std::snprintf(buf, sizeof buf, "Delta %g: beyond the map (1e-4 to 1e-2)", s.Delta);
   else
     std::snprintf(buf, sizeof buf, "Delta %g: phi %s, mu %s against Delta = 1e-4", s.Delta,
                   signedNumber(d.phi, "%.4f").c_str(), signedNumber(d.mu, "%.3f").c_str());
   m += buf;
-  const Offset n = offsetFromMap(kN, double(s.N));
+  const Offset n = offsetFromMap(map.n, double(s.N));
   if (!n.inMap)
     std::snprintf(buf, sizeof buf, "; N %lld: below the map (250 to 4,000)", (long long)s.N);
   else
     std::snprintf(buf, sizeof buf, "; N %lld: phi %s, mu %s against 4,000 disks", (long long)s.N,
                   signedNumber(n.phi, "%.4f").c_str(), signedNumber(n.mu, "%.3f").c_str());
   m += buf;
+  const Offset t = map.dtFactor.empty() ? Offset{} : offsetFromMap(map.dtFactor, s.dt_factor);
   if (s.adaptive_dt)
     std::snprintf(buf, sizeof buf,
                   "; adaptive step (dt_factor %g the longest): see docs/accuracy.md \"The "
@@ -84,7 +107,11 @@ std::string describeSystematics(const Scene& s) {
     std::snprintf(buf, sizeof buf,
                   "; dt_factor %g (implicit): see docs/accuracy.md \"The implicit step\"",
                   s.dt_factor);
-  else if (s.dt_factor >= kDtFactorMin && s.dt_factor <= kDtFactorMax)
+  else if (!map.dtFactor.empty() && t.inMap)
+    std::snprintf(buf, sizeof buf, "; dt_factor %g: phi %s, mu %s against dt_factor 0.05",
+                  s.dt_factor, signedNumber(t.phi, "%.4f").c_str(),
+                  signedNumber(t.mu, "%.3f").c_str());
+  else if (map.dtFactor.empty() && s.dt_factor >= kDtFactorMin && s.dt_factor <= kDtFactorMax)
     std::snprintf(buf, sizeof buf, "; dt_factor %g: no effect resolved (0.05 to 0.3)", s.dt_factor);
   else
     std::snprintf(buf, sizeof buf, "; dt_factor %g: beyond the map (0.05 to 0.3)", s.dt_factor);

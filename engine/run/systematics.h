@@ -1,7 +1,7 @@
-// The systematic error a scene's numerical settings carry, read off the accuracy map
-// (docs/accuracy.md: mu_p = 0.5, J = 1e-2, 1,000 disks, one knob at a time): what
-// `shearlab estimate` prints under the cost. The map is one scene; elsewhere the numbers are
-// a guide to the size of the effect, not a correction.
+// The systematic error a scene's numerical settings carry, read off the accuracy maps
+// (docs/accuracy.md: J = 1e-2, 1,000 disks, one knob at a time; one map with friction,
+// mu_p = 0.5, and one without): what `shearlab estimate` prints under the cost. Each map is one
+// scene; elsewhere the numbers are a guide to the size of the effect, not a correction.
 #pragma once
 #include <string>
 #include <vector>
@@ -15,9 +15,20 @@ struct MapPoint {
   double setting, mu, phi;
 };
 
-// The map's rows, finest setting first (the reference of each knob).
-const std::vector<MapPoint>& accuracyMapDelta();  // Delta, reference 1e-4
-const std::vector<MapPoint>& accuracyMapN();      // N, reference 4,000
+struct AccuracyMap {
+  const char* scene;  // "mu_p 0.5, J 1e-2, 1,000 disks"
+  const char* json;   // its table, relative to the source tree
+  // Each knob's rows, finest setting first (the knob's reference).
+  std::vector<MapPoint> delta;           // reference 1e-4
+  std::vector<MapPoint> n;               // reference 4,000
+  std::vector<MapPoint> dtFactor;        // reference 0.05; empty: no trend resolved
+  double seedScatterMu, seedScatterPhi;  // the yardstick: three seeds of the scene
+};
+
+// With friction first, then without.
+const std::vector<AccuracyMap>& accuracyMaps();
+// The map measured at the scene's friction (with or without).
+const AccuracyMap& accuracyMapFor(const Scene& s);
 
 struct Offset {
   bool inMap = false;  // the setting lies within the measured range
