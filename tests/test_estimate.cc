@@ -140,6 +140,9 @@ TEST(Estimate, FrictionlessScenesReadTheFrictionlessMapWithItsTimeStepRow) {
   std::snprintf(expected, sizeof expected, "dt_factor 0.1: phi %+.4f",
                 map.dtFactor[1].phi - map.dtFactor[0].phi);
   EXPECT_NE(m.find(expected), std::string::npos) << m;
+  sc.dt_factor = 0.02;  // finer than the row's reference: not measured, so no offset claimed
+  EXPECT_NE(describeSystematics(sc).find("dt_factor 0.02: beyond the map"), std::string::npos);
+  sc.dt_factor = 0.1;
   sc.mu_p = 0.01;  // any friction: the frictional map, whose dt_factor row resolved no trend
   EXPECT_NE(describeSystematics(sc).find("dt_factor 0.1: no effect resolved"), std::string::npos);
 }

@@ -2,7 +2,8 @@
 """The accuracy-vs-cost map from a sweep that moves one knob at a time away from the defaults
 (presets/sweep-accuracy-quick.json): for each knob, every setting's steady-state mu, phi, L and
 chi with their errors, the deviation from the knob's finest setting (dt_factor and Delta: the
-smallest; N and the window: the largest; the integrator: the overdamped one), and the cost
+smallest; N and the window: the largest; an integrator: the default explicit step at the
+point's Delta), and the cost
 (wall time, particle-steps per second). Writes OUT/accuracy.md (the table), OUT/accuracy.json
 and OUT/accuracy.png (|deviation| of mu and phi against wall time, one curve per knob).
 
@@ -186,7 +187,9 @@ def main(argv):
             ax.errorbar([e["wall_seconds"] for e in pts], [e[o]["deviation"] for e in pts],
                         yerr=[e[o]["sigma"] for e in pts], marker="o", capsize=3, label=knob)
             for e in pts:
-                ax.annotate(e["setting"].split(",")[0], (e["wall_seconds"], e[o]["deviation"]),
+                tag = e["setting"].split(",")[0] + "".join(
+                    ", " + part.strip() for part in e["setting"].split(",")[1:] if "Delta" in part)
+                ax.annotate(tag, (e["wall_seconds"], e[o]["deviation"]),
                             fontsize=7, xytext=(3, 3), textcoords="offset points")
         ax.axhline(0, color="k", lw=0.8)
         ax.set_xscale("log")

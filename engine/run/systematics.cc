@@ -107,10 +107,10 @@ std::string describeSystematics(const Scene& s) {
     std::snprintf(buf, sizeof buf,
                   "; dt_factor %g (implicit): see docs/accuracy.md \"The implicit step\"",
                   s.dt_factor);
-  else if (!map.dtFactor.empty() && t.inMap)
-    std::snprintf(buf, sizeof buf, "; dt_factor %g: phi %s, mu %s against dt_factor 0.05",
-                  s.dt_factor, signedNumber(t.phi, "%.4f").c_str(),
-                  signedNumber(t.mu, "%.3f").c_str());
+  else if (!map.dtFactor.empty() && t.inMap && s.dt_factor >= map.dtFactor.front().setting)
+    // mu's row stays within the seed scatter: only phi's trend is resolved.
+    std::snprintf(buf, sizeof buf, "; dt_factor %g: phi %s against dt_factor 0.05 (mu: no trend)",
+                  s.dt_factor, signedNumber(t.phi, "%.4f").c_str());
   else if (map.dtFactor.empty() && s.dt_factor >= kDtFactorMin && s.dt_factor <= kDtFactorMax)
     std::snprintf(buf, sizeof buf, "; dt_factor %g: no effect resolved (0.05 to 0.3)", s.dt_factor);
   else
