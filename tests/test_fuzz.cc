@@ -17,6 +17,7 @@
 #include "engine/physics/prepare.h"
 #include "engine/physics/rng.h"
 #include "engine/run/guards.h"
+#include "engine/run/sweep_plan.h"
 #include "engine/scene/scene_schema.h"
 #include "engine/version.h"
 #include "test_support.h"
@@ -32,7 +33,8 @@ const std::string kSource = SHEARLAB_SOURCE_DIR;
 std::vector<std::string> validPresets() {
   std::vector<std::string> texts;
   for (const auto& entry : fs::directory_iterator(kSource + "/presets"))
-    if (entry.path().extension() == ".json") texts.push_back(cli::slurp(entry.path().string()));
+    if (entry.path().extension() == ".json" && !isSweepFile(entry.path().string()))
+      texts.push_back(cli::slurp(entry.path().string()));  // a sweep file is not a scene
   std::sort(texts.begin(), texts.end());  // directory order is not deterministic
   return texts;
 }
