@@ -140,6 +140,7 @@ TEST(Estimate, FrictionlessScenesReadTheFrictionlessMapWithItsTimeStepRow) {
   std::snprintf(expected, sizeof expected, "dt_factor 0.1: phi %+.4f",
                 map.dtFactor[1].phi - map.dtFactor[0].phi);
   EXPECT_NE(m.find(expected), std::string::npos) << m;
+  EXPECT_NE(m.find("N 1000: no trend resolved"), std::string::npos) << m;
   sc.dt_factor = 0.02;  // finer than the row's reference: not measured, so no offset claimed
   EXPECT_NE(describeSystematics(sc).find("dt_factor 0.02: beyond the map"), std::string::npos);
   sc.dt_factor = 0.1;
@@ -167,7 +168,7 @@ TEST(Estimate, SystematicsTablesAreTheAccuracyMapsJson) {
       }
     };
     check("Delta", map.delta);
-    check("N", map.n);
+    if (!map.n.empty()) check("N", map.n);
     if (!map.dtFactor.empty()) check("dt_factor", map.dtFactor);
   }
 }

@@ -22,7 +22,8 @@ const std::vector<AccuracyMap> kMaps = {
       {250, 0.6581054466, 0.7282455202}},
      {},  // phi within 0.004 between 0.05 and 0.3, not monotonic; mu within its error bars
      0.02,
-     0.0008},
+     0.0008,
+     ""},
     {"mu_p 0, J 1e-2, 1,000 disks",
      "docs/images/accuracy-frictionless/accuracy.json",
      {{1e-4, 0.394581196, 0.7958022517},
@@ -30,15 +31,14 @@ const std::vector<AccuracyMap> kMaps = {
       {1e-3, 0.383870598, 0.7967192713},
       {3e-3, 0.3705905276, 0.8017526825},
       {1e-2, 0.3332631222, 0.8172826694}},
-     {{4000, 0.4725000812, 0.7992867321},
-      {1000, 0.383870598, 0.7967192713},
-      {250, 0.4912875435, 0.7958179002}},
+     {},  // 250 to 16,000 disks: phi 0.7958, 0.7967, 0.7993, 0.7922, mu within 0.11: no trend
      {{0.05, 0.3389485726, 0.7987315913},
       {0.1, 0.383870598, 0.7967192713},
       {0.2, 0.3868281979, 0.7956045449},
       {0.3, 0.3343860729, 0.795017143}},
      0.04,
-     0.0004}};
+     0.0004,
+     "no trend resolved (250 to 16,000 disks: phi within 0.0071, not monotonic)"}};
 // dt_factor where a map has no trend: the range its row measured.
 constexpr double kDtFactorMin = 0.05, kDtFactorMax = 0.3;
 
@@ -90,8 +90,10 @@ std::string describeSystematics(const Scene& s) {
     std::snprintf(buf, sizeof buf, "Delta %g: phi %s, mu %s against Delta = 1e-4", s.Delta,
                   signedNumber(d.phi, "%.4f").c_str(), signedNumber(d.mu, "%.3f").c_str());
   m += buf;
-  const Offset n = offsetFromMap(map.n, double(s.N));
-  if (!n.inMap)
+  const Offset n = map.n.empty() ? Offset{} : offsetFromMap(map.n, double(s.N));
+  if (map.n.empty())
+    std::snprintf(buf, sizeof buf, "; N %lld: %s", (long long)s.N, map.noTrendInN);
+  else if (!n.inMap)
     std::snprintf(buf, sizeof buf, "; N %lld: below the map (250 to 4,000)", (long long)s.N);
   else
     std::snprintf(buf, sizeof buf, "; N %lld: phi %s, mu %s against 4,000 disks", (long long)s.N,

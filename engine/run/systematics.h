@@ -20,9 +20,10 @@ struct AccuracyMap {
   const char* json;   // its table, relative to the source tree
   // Each knob's rows, finest setting first (the knob's reference).
   std::vector<MapPoint> delta;           // reference 1e-4
-  std::vector<MapPoint> n;               // reference 4,000
+  std::vector<MapPoint> n;               // reference 4,000; empty: no trend resolved
   std::vector<MapPoint> dtFactor;        // reference 0.05; empty: no trend resolved
   double seedScatterMu, seedScatterPhi;  // the yardstick: three seeds of the scene
+  const char* noTrendInN;                // what the N row showed instead, where n is empty
 };
 
 // With friction first, then without.
