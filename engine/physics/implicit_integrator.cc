@@ -89,6 +89,7 @@ void OverdampedImplicit::collectContacts(const State& s, const NeighborList& nl,
 void OverdampedImplicit::applyContactStates(const StepInputs& in) {
   b_ = forces_;
   touchingFreePairs_.clear();
+  touchingWallContacts_.clear();
   const double knDt = in.law.kn * in.dt, ktDt = in.law.kt * in.dt, mu = in.law.mu;
   const bool friction = in.law.friction();
   for (ContactRows& c : contacts_) {
@@ -111,10 +112,13 @@ void OverdampedImplicit::applyContactStates(const StepInputs& in) {
     }
     for (int32_t r = c.first; r < c.first + c.count; ++r)
       b_[rows_[r].dof] += rows_[r].normal * dfn + rows_[r].tangential * dft;
-    if (c.freePair >= 0 && c.knDt != 0) {  // in contacts_' order, as freePairs_
+    if (c.knDt == 0) continue;  // open at the end: nothing in K
+    if (c.freePair >= 0) {      // in contacts_' order, as freePairs_
       FreePair f = freePairs_[c.freePair];
       f.knDt = c.knDt, f.ktDt = c.ktDt;
       touchingFreePairs_.push_back(f);
+    } else {
+      touchingWallContacts_.push_back(static_cast<int32_t>(&c - contacts_.data()));
     }
   }
 }
@@ -187,8 +191,8 @@ void OverdampedImplicit::applyOperator(const Eigen::VectorXd& x, Eigen::VectorXd
   else
     applyFreePairs<false>(x, y);
   const Row* rows = rows_.data();
-  for (const ContactRows& c : contacts_) {
-    if (c.freePair >= 0 || c.knDt == 0) continue;  // knDt == 0: a gap, nothing in K
+  for (const int32_t k : touchingWallContacts_) {
+    const ContactRows& c = contacts_[k];
     double un = 0, ut = 0;
     for (int32_t r = c.first; r < c.first + c.count; ++r)
       un += rows[r].normal * x[rows[r].dof], ut += rows[r].tangential * x[rows[r].dof];

@@ -105,10 +105,11 @@ class OverdampedImplicit final : public Integrator {
   std::vector<ContactRows> contacts_;
   std::vector<Row> rows_;
   std::vector<FreePair> freePairs_;
-  std::vector<FreePair> touchingFreePairs_;  // those in touch at the end: what K holds
-  bool friction_ = false;                    // unknowns per disk: 3 with friction, else 2
-  Eigen::VectorXd drag_;                     // C, the diagonal
-  Eigen::VectorXd forces_, b_, u_;           // forces_: F(x) per unknown
+  std::vector<FreePair> touchingFreePairs_;    // those in touch at the end: what K holds
+  std::vector<int32_t> touchingWallContacts_;  // K's rest: contacts_ with a wall grain, in touch
+  bool friction_ = false;                      // unknowns per disk: 3 with friction, else 2
+  Eigen::VectorXd drag_;                       // C, the diagonal
+  Eigen::VectorXd forces_, b_, u_;             // forces_: F(x) per unknown
 };
 
 }  // namespace shearlab
