@@ -149,10 +149,10 @@ TEST(Implicit, SlidingContactsDissipateAtLargeSteps) {
 }
 
 TEST(Implicit, MoreRoundsLeaveFewerContactsUnsettled) {
-  // Each round switches the contacts its solve contradicts, also back to an earlier state;
-  // those the last solve still contradicts are left to the next force pass. From the same
-  // packing, over the same steps, one round leaves many, the default three a few per step, and
-  // eight fewer still.
+  // Each round switches the contacts its solve contradicts; those the last solve still
+  // contradicts are left to the next force pass. From the same packing, over the same steps,
+  // one round leaves many, the default three a few per step, and eight about as many: a
+  // contact contradicted again after its one switch of the step keeps its state.
   Scene sc = implicitScene(10.0, 0.5, 1e-3, 200);
   sc.preshear_strain = 0.1;
   auto unsettledOver = [&](int64_t rounds, int64_t* solves) {
@@ -178,26 +178,9 @@ TEST(Implicit, MoreRoundsLeaveFewerContactsUnsettled) {
   EXPECT_GT(solves8, 3) << "some step needed more than three";
   EXPECT_GT(one, 0) << "contacts switch state over a step at dt_factor 10";
   EXPECT_LT(three, one / 50) << "one " << one << " three " << three;
-  EXPECT_LT(eight, three) << "three " << three << " eight " << eight;
-}
-
-TEST(Implicit, DecidingRoundsLeaveTheLastSolveAtTheTolerance) {
-  // The rounds before the last are solved to ten times the tolerance; the solve that ends the
-  // step, whether the last round's or one finished after the states settle, meets it.
-  Scene sc = implicitScene(10.0, 0.5, 1e-3, 200);
-  sc.preshear_strain = 0.1;
-  Simulation sim(sc);
-  sim.finishPreparation();
-  int64_t settledEarly = 0, rounds = 0;
-  for (int k = 0; k < 200; ++k) {
-    sim.advance(1);
-    const ImplicitSolveStats& solve = sim.lastImplicitSolve();
-    ASSERT_LE(solve.residual, sc.implicit_tolerance) << "step " << k;
-    settledEarly += solve.solves < sc.implicit_rounds;
-    rounds += solve.solves;
-  }
-  EXPECT_GT(settledEarly, 0) << "some step settled before its last round";
-  EXPECT_GT(rounds, 200) << "some step needed a deciding round";
+  // Beyond three rounds little is left to settle: most of what remains had switched already.
+  EXPECT_LT(eight, three + three / 4) << "three " << three << " eight " << eight;
+  EXPECT_GT(eight, three / 2) << "three " << three << " eight " << eight;
 }
 
 TEST(Implicit, ScenesRecordedWithTheFormerToleranceDefaultStillLoad) {
@@ -251,9 +234,8 @@ SolverPair bothSolversAfterTwentySteps(double mu) {
 
 TEST(Implicit, CholeskyAndConjugateGradientGiveTheSameStep) {
   const SolverPair r = bothSolversAfterTwentySteps(0.5);
-  // The same step: the CG's deciding rounds (to 1e-11 here) decide the states as the exact
-  // solves do, so both take one path through the rounds (measured: 1e-14 D apart). Rounding
-  // may still decide a contact at the margin of a switch a step apart: within 0.005 Delta.
+  // The same step up to contacts at the margin of a state switch, which each solver's path
+  // through the rounds may decide a step apart: within 0.005 Delta after 20 steps.
   EXPECT_LT(testing::largestSeparation(*r.cg, *r.cholesky), 5e-3 * r.scene.Delta);
   EXPECT_LT(r.cholesky->lastImplicitSolve().residual, 1e-12);
   EXPECT_EQ(r.cholesky->lastImplicitSolve().iterations, 0);

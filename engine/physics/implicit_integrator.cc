@@ -127,12 +127,11 @@ void OverdampedImplicit::applyContactStates(const StepInputs& in) {
 // finds every contact in the state the step assumed: a pair touches if its spring is
 // compressed at the end (a gap that closes, a contact that does not open); a sticking contact
 // slides if its spring at the end, xi + u_T dt, would pull harder than mu f_N; a sliding one
-// sticks if its slip reverses. Every contradicted contact switches, also back to a state it
-// left in an earlier round: locking a state after one switch left more contacts unsettled
-// (docs/accuracy.md "Deciding rounds"). A contact held exactly at the cap may flip every round;
-// the rounds are capped, and the next force pass settles it.
-int OverdampedImplicit::updateContactStates(const StepInputs& in) {
-  int switched = 0;
+// sticks if its slip reverses. Each state switches at most once per step: a contact held
+// exactly at the cap would otherwise flip for ever (sticking, its spring pulls past the cap;
+// sliding, its slip reverses); it keeps its second state, and the next force pass settles it.
+OverdampedImplicit::StateUpdate OverdampedImplicit::updateContactStates(const StepInputs& in) {
+  StateUpdate update;
   for (ContactRows& c : contacts_) {
     double un = c.gn, ut = c.gt;
     for (int32_t r = c.first; r < c.first + c.count; ++r)
@@ -141,7 +140,11 @@ int OverdampedImplicit::updateContactStates(const StepInputs& in) {
     bool contradicted = false;
     if (c.touching != (c.fnEnd > 0)) {
       contradicted = true;
-      c.touching = !c.touching;
+      if (!c.switchedNormal) {
+        c.touching = !c.touching;
+        c.switchedNormal = true;
+        ++update.switched;
+      }
     }
     if (in.law.friction() && c.touching && !c.fresh) {
       Coulomb next = c.coulomb;
@@ -154,12 +157,16 @@ int OverdampedImplicit::updateContactStates(const StepInputs& in) {
       }
       if (next != c.coulomb) {
         contradicted = true;
-        c.coulomb = next;
+        if (!c.switchedCoulomb) {
+          c.coulomb = next;
+          c.switchedCoulomb = true;
+          ++update.switched;
+        }
       }
     }
-    switched += contradicted;
+    update.contradicted += contradicted;
   }
-  return switched;
+  return update;
 }
 
 // A free pair's two rows are B's: the relative velocity of its contact point along n and t,
@@ -324,31 +331,18 @@ StepRecord OverdampedImplicit::step(State& s, NeighborList& nl, Boundary* bounda
   // Solve, then let the contacts whose state (touching, Coulomb) the solution contradicts switch,
   // and solve again (an active set, each round warm-started), for at most maxRounds solves. A
   // contact the last solve still contradicts moves as that solve assumed, and the next force
-  // pass, which takes each contact's state from the geometry, settles it (docs/accuracy.md
-  // "The implicit step"). The rounds before the last only decide the states, so the conjugate
-  // gradient solves them to ten times the tolerance (at most 1e-2): the switches a round finds
-  // disturb the force balance far more than that. Once a round switches nothing, its solve is
-  // finished to the tolerance (docs/accuracy.md "Deciding rounds").
-  const double tolerance = settings_.tolerance;
-  double deciding = settings_.kind == ImplicitSolverKind::Cholesky
-                        ? tolerance
-                        : std::max(tolerance, std::min(10 * tolerance, 1e-2));
+  // pass, which takes each contact's state from the geometry, settles it: the rounds after the
+  // third switch a contact or two of thousands each and would cost a solve apiece
+  // (docs/accuracy.md "The implicit step").
   int64_t iterations = 0;
   for (int round = 0; round < settings_.maxRounds; ++round) {
-    const double tol = round + 1 == settings_.maxRounds ? tolerance : deciding;
     applyContactStates(in);
-    solveOnce(round == 0 ? guess : u_, tol);
+    solveOnce(round == 0 ? guess : u_, settings_.tolerance);
     iterations += stats_.iterations;
     ++stats_.solves;
-    int switched = updateContactStates(in);
-    if (switched == 0 && tol != tolerance) {
-      deciding = tolerance;
-      solveOnce(u_, tolerance);
-      iterations += stats_.iterations;
-      switched = updateContactStates(in);
-    }
-    stats_.unsettled = switched;
-    if (switched == 0) break;
+    const StateUpdate update = updateContactStates(in);
+    stats_.unsettled = update.contradicted;
+    if (update.switched == 0) break;  // the rest switched once already: rounds cannot help
   }
   stats_.iterations = iterations;
   if (implicitWall) {

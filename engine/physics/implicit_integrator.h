@@ -40,7 +40,7 @@ struct ImplicitSolveStats {
   int64_t solves = 0;      // linear solves of the step (one more per round of contact switches)
   int64_t iterations = 0;  // CG iterations (0 for Cholesky)
   double residual = 0;     // relative residual reached
-  int64_t unsettled = 0;   // contacts whose state the final solve contradicts
+  int64_t unsettled = 0;   // contacts whose state the final solve contradicts (switched or not)
 };
 
 class OverdampedImplicit final : public Integrator {
@@ -68,7 +68,8 @@ class OverdampedImplicit final : public Integrator {
     bool touching;         // in touch at the end of the step
     bool fresh;            // a gap at the start: no tangential force over this step
     Coulomb coulomb;
-    int32_t freePair;  // its entry in freePairs_, or -1
+    bool switchedNormal, switchedCoulomb;  // this step's solves changed that state already
+    int32_t freePair;                      // its entry in freePairs_, or -1
   };
   // A contact between two free disks, most of them: its rows follow from the normal alone
   // (x, y, R domega of each disk), so the operator applies it without reading rows_.
@@ -83,8 +84,11 @@ class OverdampedImplicit final : public Integrator {
   // b = the forces, the known motions' share, and each contact's force change that its state
   // fixes (a sliding one's to the cap, a separating one's to zero); K from the touching ones.
   void applyContactStates(const StepInputs& in);
-  // Contacts whose state the solution contradicts switch; returns how many did.
-  int updateContactStates(const StepInputs& in);
+  // Contacts whose state the solution contradicts switch, unless they switched once already.
+  struct StateUpdate {
+    int switched = 0, contradicted = 0;
+  };
+  StateUpdate updateContactStates(const StepInputs& in);
   void solveOnce(const Eigen::VectorXd& guess, double tolerance);
   void applyOperator(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;  // y = (C + dt K) x
   template <bool Rotation>

@@ -200,10 +200,8 @@ std::vector<FieldSpec> makeFields() {
                            "Implicit: the linear solver of each step, conjugate gradient "
                            "(warm-started) or sparse Cholesky.")),
       hashedWhenSet(number("implicit_tolerance", &Scene::implicit_tolerance, "-",
-                           "Implicit, cg: relative residual |b - A u| / |b| at which the step's "
-                           "last solve stops (the force balance to that share of the forces); "
-                           "the rounds before it decide the contacts' states at ten times it, "
-                           "at most 1e-2.",
+                           "Implicit, cg: relative residual |b - A u| / |b| at which each solve "
+                           "stops (the force balance to that share of the forces).",
                            1e-14, 1e-2)),
       hashedWhenSet(number("implicit_rounds", &Scene::implicit_rounds, "-",
                            "Implicit: the most solves per step that settle the contacts' states "
