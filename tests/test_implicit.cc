@@ -183,6 +183,34 @@ TEST(Implicit, MoreRoundsLeaveFewerContactsUnsettled) {
   EXPECT_GT(eight, three / 2) << "three " << three << " eight " << eight;
 }
 
+TEST(Implicit, MoreRoundsDoNotMakeContactsChatter) {
+  // On the fast route at low J (substeps of ~25 contact times), the work of the imposed shear
+  // goes into drag, sliding and rolling: P_ext = D_visc + D_slid + D_roll up to the scheme's
+  // D_int and the springs' stored energy, a few percent. A contact that flips between two
+  // states round after round moves as the last round assumed, against the state the next force
+  // pass finds, and pumps energy through its spring: a round rule that let contacts switch
+  // back made D_visc 1.5 P_ext at four rounds (docs/accuracy.md "Deciding rounds").
+  for (int64_t rounds : {3, 4, 8}) {
+    Scene sc = implicitScene(30.0, 0.5, 1e-4, 300);
+    sc.adaptive_dt = true;
+    sc.adaptive_displacement = 5;
+    sc.implicit_rounds = rounds;
+    sc.preshear_strain = 0.05;
+    Simulation sim(sc);
+    sim.finishPreparation();
+    sim.advance(200);
+    double P = 0, Dvisc = 0, Dcont = 0;
+    for (int k = 0; k < 400; ++k) {
+      sim.advance(1);
+      const ContactPower c = sim.lastStepContactPower();
+      P += sim.lastStep().P_ext, Dvisc += sim.lastStep().D_visc, Dcont += c.sliding + c.rolling;
+    }
+    ASSERT_GT(P, 0) << "rounds " << rounds;
+    EXPECT_LT(Dvisc, P) << "rounds " << rounds;
+    EXPECT_LT(std::abs(P - Dvisc - Dcont) / P, 0.05) << "rounds " << rounds;
+  }
+}
+
 TEST(Implicit, ScenesRecordedWithTheFormerToleranceDefaultStillLoad) {
   // Scenes written out in full before the default tolerance became 1e-3 hold 1e-6, which an
   // explicit scene may not: read back, it is today's default and the hash is the recorded one.
