@@ -76,7 +76,7 @@ class OverdampedImplicit final : public Integrator {
   struct FreePair {
     int32_t i, j;  // the disks' first unknowns
     double nx, ny;
-    double knDt, ktDt;
+    double knDt, ktDt;  // set in touchingFreePairs_ only; freePairs_ holds the geometry
   };
 
  private:
