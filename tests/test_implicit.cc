@@ -189,7 +189,8 @@ TEST(Implicit, MoreRoundsDoNotMakeContactsChatter) {
   // D_int and the springs' stored energy, a few percent. A contact that flips between two
   // states round after round moves as the last round assumed, against the state the next force
   // pass finds, and pumps energy through its spring: a round rule that let contacts switch
-  // back made D_visc 1.5 P_ext at four rounds (docs/accuracy.md "Deciding rounds").
+  // back missed the balance by 6% at three rounds and made D_visc 2,000 P_ext at eight
+  // (docs/accuracy.md "Deciding rounds").
   for (int64_t rounds : {3, 4, 8}) {
     Scene sc = implicitScene(30.0, 0.5, 1e-4, 300);
     sc.adaptive_dt = true;
@@ -198,12 +199,15 @@ TEST(Implicit, MoreRoundsDoNotMakeContactsChatter) {
     sc.preshear_strain = 0.05;
     Simulation sim(sc);
     sim.finishPreparation();
+    while (sim.inPreshear()) sim.advance(1);
     sim.advance(200);
     double P = 0, Dvisc = 0, Dcont = 0;
     for (int k = 0; k < 400; ++k) {
       sim.advance(1);
-      const ContactPower c = sim.lastStepContactPower();
-      P += sim.lastStep().P_ext, Dvisc += sim.lastStep().D_visc, Dcont += c.sliding + c.rolling;
+      // Each step's substeps, weighted; the contacts' lagged power telescopes over the window.
+      const StepRecord& r = sim.lastStep();
+      P += r.P_ext, Dvisc += r.D_visc;
+      Dcont += r.previousContacts.sliding + r.previousContacts.rolling;
     }
     ASSERT_GT(P, 0) << "rounds " << rounds;
     EXPECT_LT(Dvisc, P) << "rounds " << rounds;
