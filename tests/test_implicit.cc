@@ -4,6 +4,7 @@
 // scene checks that come with it.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -213,6 +214,38 @@ TEST(Implicit, MoreRoundsDoNotMakeContactsChatter) {
     EXPECT_LT(Dvisc, P) << "rounds " << rounds;
     EXPECT_LT(std::abs(P - Dvisc - Dcont) / P, 0.05) << "rounds " << rounds;
   }
+}
+
+TEST(Implicit, ToleranceFollowsTheStepBeyondOneContactTime) {
+  // A solve need be no more accurate than a share of the step's own first-order error: the
+  // scene's tolerance up to one contact time, in proportion to the step beyond it, by at most
+  // 10x and to at most 1e-2.
+  EXPECT_EQ(toleranceOfStep(1e-3, 0.1), 1e-3);
+  EXPECT_EQ(toleranceOfStep(1e-3, 1.0), 1e-3);
+  EXPECT_DOUBLE_EQ(toleranceOfStep(1e-3, 4.0), 4e-3);
+  EXPECT_DOUBLE_EQ(toleranceOfStep(1e-3, 30.0), 1e-2);
+  EXPECT_DOUBLE_EQ(toleranceOfStep(1e-6, 30.0), 1e-5);
+  EXPECT_DOUBLE_EQ(toleranceOfStep(1e-2, 3.0), 1e-2);
+  // In the step: small steps solve to the scene's 1e-3, substeps of ~25 contact times stop
+  // between it and 1e-2.
+  auto residuals = [](Scene sc) {
+    sc.preshear_strain = 0.02;
+    Simulation sim(sc);
+    sim.finishPreparation();
+    double loosest = 0;
+    for (int k = 0; k < 60; ++k) {
+      sim.advance(1);
+      loosest = std::max(loosest, sim.lastImplicitSolve().residual);
+    }
+    return loosest;
+  };
+  EXPECT_LE(residuals(implicitScene(0.5, 0.5, 1e-4, 300)), 1e-3);
+  Scene large = implicitScene(30.0, 0.5, 1e-4, 300);
+  large.adaptive_dt = true;
+  large.adaptive_displacement = 5;
+  const double loosest = residuals(large);
+  EXPECT_GT(loosest, 1e-3);
+  EXPECT_LE(loosest, 1e-2);
 }
 
 TEST(Implicit, ScenesRecordedWithTheFormerToleranceDefaultStillLoad) {

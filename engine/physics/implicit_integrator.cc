@@ -260,6 +260,11 @@ void OverdampedImplicit::solveCholesky() {
   stats_.residual = bNorm > 0 ? (b_ - A * u_).norm() / bNorm : 0.0;
 }
 
+double toleranceOfStep(double tolerance, double stepOverContactTime) {
+  const double scale = std::clamp(stepOverContactTime, 1.0, kToleranceGrowth);
+  return std::min(kLoosestTolerance, tolerance * scale);
+}
+
 void OverdampedImplicit::solveOnce(const Eigen::VectorXd& guess, double tolerance) {
   if (settings_.kind == ImplicitSolverKind::Cholesky)
     solveCholesky();
@@ -335,9 +340,11 @@ StepRecord OverdampedImplicit::step(State& s, NeighborList& nl, Boundary* bounda
   // third switch a contact or two of thousands each and would cost a solve apiece
   // (docs/accuracy.md "The implicit step").
   int64_t iterations = 0;
+  const double tolerance =
+      toleranceOfStep(settings_.tolerance, in.dt * in.law.kn / translationalDrag());
   for (int round = 0; round < settings_.maxRounds; ++round) {
     applyContactStates(in);
-    solveOnce(round == 0 ? guess : u_, settings_.tolerance);
+    solveOnce(round == 0 ? guess : u_, tolerance);
     iterations += stats_.iterations;
     ++stats_.solves;
     const StateUpdate update = updateContactStates(in);

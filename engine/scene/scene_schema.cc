@@ -201,7 +201,9 @@ std::vector<FieldSpec> makeFields() {
                            "(warm-started) or sparse Cholesky.")),
       hashedWhenSet(number("implicit_tolerance", &Scene::implicit_tolerance, "-",
                            "Implicit, cg: relative residual |b - A u| / |b| at which each solve "
-                           "stops (the force balance to that share of the forces).",
+                           "stops (the force balance to that share of the forces), at steps of "
+                           "up to one contact time; a longer step, whose own error is larger, "
+                           "loosens it in proportion, by at most 10x and to at most 1e-2.",
                            1e-14, 1e-2)),
       hashedWhenSet(number("implicit_rounds", &Scene::implicit_rounds, "-",
                            "Implicit: the most solves per step that settle the contacts' states "
