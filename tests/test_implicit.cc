@@ -226,9 +226,11 @@ TEST(Implicit, ToleranceFollowsTheStepBeyondOneContactTime) {
   EXPECT_DOUBLE_EQ(toleranceOfStep(1e-3, 30.0), 1e-2);
   EXPECT_DOUBLE_EQ(toleranceOfStep(1e-6, 30.0), 1e-5);
   EXPECT_DOUBLE_EQ(toleranceOfStep(1e-2, 3.0), 1e-2);
-  // In the step: small steps solve to the scene's 1e-3, substeps of ~25 contact times stop
-  // between it and 1e-2.
-  auto residuals = [](Scene sc) {
+  // In the step: a step of half a contact time solves to the scene's 1e-3, one of four to
+  // 4e-3 (the solves stop at the first iterate below it, so the loosest of 60 steps comes close
+  // to it: a contact time taken from k_t, half of k_n, would bound it by 2e-3), and substeps of
+  // ~25 contact times stop between 1e-3 and 1e-2.
+  auto loosestOf = [](Scene sc) {
     sc.preshear_strain = 0.02;
     Simulation sim(sc);
     sim.finishPreparation();
@@ -239,11 +241,14 @@ TEST(Implicit, ToleranceFollowsTheStepBeyondOneContactTime) {
     }
     return loosest;
   };
-  EXPECT_LE(residuals(implicitScene(0.5, 0.5, 1e-4, 300)), 1e-3);
+  EXPECT_LE(loosestOf(implicitScene(0.5, 0.5, 1e-4, 300)), 1e-3);
+  const double atFour = loosestOf(implicitScene(4.0, 0.5, 1e-4, 300));
+  EXPECT_LE(atFour, 4e-3);
+  EXPECT_GT(atFour, 2e-3);
   Scene large = implicitScene(30.0, 0.5, 1e-4, 300);
   large.adaptive_dt = true;
   large.adaptive_displacement = 5;
-  const double loosest = residuals(large);
+  const double loosest = loosestOf(large);
   EXPECT_GT(loosest, 1e-3);
   EXPECT_LE(loosest, 1e-2);
 }
@@ -277,7 +282,8 @@ TEST(Implicit, ScenesRecordedWithTheFormerToleranceDefaultStillLoad) {
   EXPECT_EQ(recordedSceneFromJson(recorded, "recorded", Scene{}).implicit_tolerance, 1e-8);
 }
 
-// Both solvers, solved tightly, from the same packing over 20 steps at dt_factor 3.
+// Both solvers, solved tightly (the CG to 3e-12 at dt_factor 3: toleranceOfStep), from the same
+// packing over 20 steps.
 struct SolverPair {
   Scene scene;
   std::unique_ptr<Simulation> cg, cholesky;

@@ -261,8 +261,8 @@ void OverdampedImplicit::solveCholesky() {
 }
 
 double toleranceOfStep(double tolerance, double stepOverContactTime) {
-  const double scale = std::clamp(stepOverContactTime, 1.0, kToleranceGrowth);
-  return std::min(kLoosestTolerance, tolerance * scale);
+  const double scale = std::clamp(stepOverContactTime, 1.0, kImplicitToleranceGrowth);
+  return std::min(kImplicitLoosestTolerance, tolerance * scale);
 }
 
 void OverdampedImplicit::solveOnce(const Eigen::VectorXd& guess, double tolerance) {
@@ -340,8 +340,8 @@ StepRecord OverdampedImplicit::step(State& s, NeighborList& nl, Boundary* bounda
   // third switch a contact or two of thousands each and would cost a solve apiece
   // (docs/accuracy.md "The implicit step").
   int64_t iterations = 0;
-  const double tolerance =
-      toleranceOfStep(settings_.tolerance, in.dt * in.law.kn / translationalDrag());
+  const double stepOverContactTime = in.dt * in.law.kn / translationalDrag();
+  const double tolerance = toleranceOfStep(settings_.tolerance, stepOverContactTime);
   for (int round = 0; round < settings_.maxRounds; ++round) {
     applyContactStates(in);
     solveOnce(round == 0 ? guess : u_, tolerance);

@@ -204,7 +204,7 @@ std::vector<FieldSpec> makeFields() {
                            "stops (the force balance to that share of the forces), at steps of "
                            "up to one contact time; a longer step, whose own error is larger, "
                            "loosens it in proportion, by at most 10x and to at most 1e-2.",
-                           1e-14, 1e-2)),
+                           1e-14, 1e-2)),  // the top: kImplicitLoosestTolerance
       hashedWhenSet(number("implicit_rounds", &Scene::implicit_rounds, "-",
                            "Implicit: the most solves per step that settle the contacts' states "
                            "(touching, sticking, sliding); a contact the last solve still "
