@@ -340,7 +340,7 @@ StepRecord OverdampedImplicit::step(State& s, NeighborList& nl, Boundary* bounda
   // third switch a contact or two of thousands each and would cost a solve apiece
   // (docs/accuracy.md "The implicit step").
   int64_t iterations = 0;
-  const double stepOverContactTime = in.dt * in.law.kn / translationalDrag();
+  const double stepOverContactTime = in.dt * in.law.kn / cd;
   const double tolerance = toleranceOfStep(settings_.tolerance, stepOverContactTime);
   for (int round = 0; round < settings_.maxRounds; ++round) {
     applyContactStates(in);
