@@ -8,6 +8,7 @@ add_library(shearlab_engine STATIC
   io/checkpoint.cc
   physics/adaptive_step.cc
   physics/boundaries.cc
+  physics/cg_kernels.cc
   physics/contacts.cc
   physics/implicit_integrator.cc
   physics/inertial_integrator.cc

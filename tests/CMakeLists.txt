@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(shearlab_tests
+  test_cg_kernels.cc
   test_cli.cc
   test_contacts.cc
   test_determinism.cc

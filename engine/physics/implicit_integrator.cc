@@ -6,12 +6,49 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "engine/physics/cg_kernels.h"
 #include "engine/physics/disk_move.h"
 
 namespace shearlab {
 
 // Pairs closer than this gap (in D) at the start are candidates: a step may close them.
 constexpr double kCandidateGap = 0.1;
+
+namespace {
+
+using FreePair = OverdampedImplicit::FreePair;
+
+// A free pair's two rows of B (see FreePair), applied without storing them: the relative
+// velocity of its contact point in the unknowns x, and a force (fn along n, ft along t) onto
+// the two disks' unknowns y.
+template <bool Rotation>
+[[gnu::always_inline]] inline RelativeVelocity pairVelocity(const FreePair& c, const double* x) {
+  const double spinSum = Rotation ? x[c.i + 2] + x[c.j + 2] : 0.0;
+  return relativeVelocity(x[c.j] - x[c.i], x[c.j + 1] - x[c.i + 1], c.nx, c.ny, spinSum);
+}
+template <bool Rotation>
+[[gnu::always_inline]] inline void addPairForce(const FreePair& c, double fn, double ft,
+                                                double* y) {
+  const double fx = c.nx * fn - c.ny * ft, fy = c.ny * fn + c.nx * ft;
+  y[c.j] += fx, y[c.j + 1] += fy, y[c.i] -= fx, y[c.i + 1] -= fy;
+  if (Rotation) y[c.j + 2] -= ft, y[c.i + 2] -= ft;
+}
+RelativeVelocity pairVelocity(const FreePair& c, const double* x, bool rotation) {
+  return rotation ? pairVelocity<true>(c, x) : pairVelocity<false>(c, x);
+}
+void addPairForce(const FreePair& c, double fn, double ft, double* y, bool rotation) {
+  rotation ? addPairForce<true>(c, fn, ft, y) : addPairForce<false>(c, fn, ft, y);
+}
+// The same rows stored, for the Cholesky factorisation's assembly.
+void appendPairRows(const FreePair& c, bool rotation, std::vector<OverdampedImplicit::Row>& rows) {
+  for (const auto& [dof, sign] : {std::pair{c.j, 1.0}, std::pair{c.i, -1.0}}) {
+    rows.push_back({dof, sign * c.nx, -sign * c.ny});
+    rows.push_back({dof + 1, sign * c.ny, sign * c.nx});
+    if (rotation) rows.push_back({dof + 2, 0.0, -1.0});
+  }
+}
+
+}  // namespace
 
 // Each pair in touch at the start of the step, or close enough that the step may close it:
 // its rows, the relative velocity the known motions alone give, and its state at the start.
@@ -36,6 +73,7 @@ void OverdampedImplicit::collectContacts(const State& s, const NeighborList& nl,
         nx = dx / r, ny = dy / r;
         fnLinear = kn * (rc - r);
       }
+      const bool freePair = dof_[i] >= 0 && dof_[j] >= 0;  // its rows follow from n alone
       const auto first = static_cast<int32_t>(rows_.size());
       auto add = [&](int32_t dof, double cn, double ct) {
         for (size_t r = first; r < rows_.size(); ++r)
@@ -54,10 +92,9 @@ void OverdampedImplicit::collectContacts(const State& s, const NeighborList& nl,
           add(wallDof_, sign * ny, sign * nx);
         }
       };
-      addGrain(j, 1.0);
-      addGrain(i, -1.0);
+      if (!freePair) addGrain(j, 1.0), addGrain(i, -1.0);
       const auto count = static_cast<int32_t>(rows_.size()) - first;
-      if (count == 0) {  // two grains of one wall
+      if (count == 0 && !freePair) {  // two grains of one wall
         rows_.resize(first);
         continue;
       }
@@ -78,7 +115,7 @@ void OverdampedImplicit::collectContacts(const State& s, const NeighborList& nl,
       c.touching = touching, c.fresh = !touching;
       c.coulomb = state;
       c.freePair = -1;
-      if (dof_[i] >= 0 && dof_[j] >= 0) {
+      if (freePair) {
         c.freePair = static_cast<int32_t>(freePairs_.size());
         freePairs_.push_back({dof_[i], dof_[j], nx, ny, 0.0, 0.0});
       }
@@ -110,6 +147,7 @@ void OverdampedImplicit::applyContactStates(const StepInputs& in) {
         dft = (c.coulomb == Coulomb::SlidePositive ? -mu : mu) * std::max(0.0, c.fnEnd) - c.ft;
       }
     }
+    if (c.freePair >= 0) addPairForce(freePairs_[c.freePair], dfn, dft, b_.data(), friction_);
     for (int32_t r = c.first; r < c.first + c.count; ++r)
       b_[rows_[r].dof] += rows_[r].normal * dfn + rows_[r].tangential * dft;
     if (c.knDt == 0) continue;  // open at the end: nothing in K
@@ -134,6 +172,10 @@ OverdampedImplicit::StateUpdate OverdampedImplicit::updateContactStates(const St
   StateUpdate update;
   for (ContactRows& c : contacts_) {
     double un = c.gn, ut = c.gt;
+    if (c.freePair >= 0) {
+      const RelativeVelocity g = pairVelocity(freePairs_[c.freePair], u_.data(), friction_);
+      un += g.normal, ut += g.tangential;
+    }
     for (int32_t r = c.first; r < c.first + c.count; ++r)
       un += rows_[r].normal * u_[rows_[r].dof], ut += rows_[r].tangential * u_[rows_[r].dof];
     c.fnEnd = c.fnLinear - in.law.kn * in.dt * un;
@@ -174,13 +216,8 @@ OverdampedImplicit::StateUpdate OverdampedImplicit::updateContactStates(const St
 template <bool Rotation>
 void OverdampedImplicit::applyFreePairs(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
   for (const FreePair& c : touchingFreePairs_) {
-    const double spinSum = Rotation ? x[c.i + 2] + x[c.j + 2] : 0.0;
-    const RelativeVelocity g =
-        relativeVelocity(x[c.j] - x[c.i], x[c.j + 1] - x[c.i + 1], c.nx, c.ny, spinSum);
-    const double fn = c.knDt * g.normal, ft = c.ktDt * g.tangential;
-    const double fx = c.nx * fn - c.ny * ft, fy = c.ny * fn + c.nx * ft;
-    y[c.j] += fx, y[c.j + 1] += fy, y[c.i] -= fx, y[c.i + 1] -= fy;
-    if (Rotation) y[c.j + 2] -= ft, y[c.i + 2] -= ft;
+    const RelativeVelocity g = pairVelocity<Rotation>(c, x.data());
+    addPairForce<Rotation>(c, c.knDt * g.normal, c.ktDt * g.tangential, y.data());
   }
 }
 
@@ -202,53 +239,67 @@ void OverdampedImplicit::applyOperator(const Eigen::VectorXd& x, Eigen::VectorXd
   }
 }
 
-void OverdampedImplicit::solveConjugateGradient(const Eigen::VectorXd& guess, double tolerance) {
-  // Jacobi-preconditioned CG, from the last step's velocities.
+// The Jacobi preconditioner's diagonal: C + dt K's, from the pairs in touch.
+Eigen::VectorXd OverdampedImplicit::operatorDiagonal() const {
   Eigen::VectorXd diag = drag_;
-  for (const ContactRows& c : contacts_)
+  for (const FreePair& c : touchingFreePairs_) {
+    const double xx = c.knDt * c.nx * c.nx + c.ktDt * c.ny * c.ny;
+    const double yy = c.knDt * c.ny * c.ny + c.ktDt * c.nx * c.nx;
+    diag[c.i] += xx, diag[c.i + 1] += yy, diag[c.j] += xx, diag[c.j + 1] += yy;
+    if (friction_) diag[c.i + 2] += c.ktDt, diag[c.j + 2] += c.ktDt;
+  }
+  for (const int32_t k : touchingWallContacts_) {
+    const ContactRows& c = contacts_[k];
     for (int32_t r = c.first; r < c.first + c.count; ++r)
       diag[rows_[r].dof] += c.knDt * rows_[r].normal * rows_[r].normal +
                             c.ktDt * rows_[r].tangential * rows_[r].tangential;
-  const Eigen::VectorXd invDiag = diag.cwiseInverse();
+  }
+  return diag;
+}
+
+void OverdampedImplicit::solveConjugateGradient(const Eigen::VectorXd& guess, double tolerance) {
+  // Jacobi-preconditioned CG, from the last step's velocities.
+  const Eigen::VectorXd invDiag = operatorDiagonal().cwiseInverse();
+  const auto m = static_cast<size_t>(b_.size());
   const double bNorm = b_.norm();
   u_ = guess;
   Eigen::VectorXd r(b_.size()), q(b_.size());
   applyOperator(u_, q);
   r = b_ - q;
-  Eigen::VectorXd z = invDiag.cwiseProduct(r), d = z;
-  double rz = r.dot(z);
-  const double target = tolerance * bNorm;
+  Eigen::VectorXd d = invDiag.cwiseProduct(r);
+  double rr = dotProduct(r.data(), r.data(), m), rz = dotProduct(r.data(), d.data(), m);
+  const double target2 = tolerance * tolerance * bNorm * bNorm;
   const int64_t maxIterations = std::max<int64_t>(100, 4 * b_.size());
   int64_t it = 0;
-  double rNorm = r.norm();
-  while (rNorm > target && it < maxIterations) {
+  while (rr > target2 && it < maxIterations) {
     applyOperator(d, q);
-    const double alpha = rz / d.dot(q);
-    u_ += alpha * d;
-    r -= alpha * q;
-    rNorm = r.norm();
+    const double alpha = rz / dotProduct(d.data(), q.data(), m);
+    const CgResidualSums sums =
+        cgAdvance(alpha, d.data(), q.data(), invDiag.data(), u_.data(), r.data(), m);
+    rr = sums.rr;
     ++it;
-    if (rNorm <= target) break;
-    z = invDiag.cwiseProduct(r);
-    const double rzNext = r.dot(z);
-    d = z + (rzNext / rz) * d;
-    rz = rzNext;
+    if (rr <= target2) break;
+    cgNewDirection(sums.rz / rz, invDiag.data(), r.data(), d.data(), m);
+    rz = sums.rz;
   }
   stats_.iterations = it;
-  stats_.residual = bNorm > 0 ? rNorm / bNorm : 0.0;
+  stats_.residual = bNorm > 0 ? std::sqrt(rr) / bNorm : 0.0;
 }
 
 void OverdampedImplicit::solveCholesky() {
   std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(drag_.size() + 9 * rows_.size());
+  triplets.reserve(drag_.size() + 36 * contacts_.size());
   for (Eigen::Index a = 0; a < drag_.size(); ++a) triplets.emplace_back(a, a, drag_[a]);
-  for (const ContactRows& c : contacts_)
-    for (int32_t r = c.first; r < c.first + c.count; ++r)
-      for (int32_t t = c.first; t < c.first + c.count; ++t) {
-        const double v = c.knDt * rows_[r].normal * rows_[t].normal +
-                         c.ktDt * rows_[r].tangential * rows_[t].tangential;
-        if (v != 0) triplets.emplace_back(rows_[r].dof, rows_[t].dof, v);
+  std::vector<Row> rows;
+  for (const ContactRows& c : contacts_) {
+    rows.assign(rows_.begin() + c.first, rows_.begin() + c.first + c.count);
+    if (c.freePair >= 0) appendPairRows(freePairs_[c.freePair], friction_, rows);
+    for (const Row& r : rows)
+      for (const Row& t : rows) {
+        const double v = c.knDt * r.normal * t.normal + c.ktDt * r.tangential * t.tangential;
+        if (v != 0) triplets.emplace_back(r.dof, t.dof, v);
       }
+  }
   Eigen::SparseMatrix<double> A(drag_.size(), drag_.size());
   A.setFromTriplets(triplets.begin(), triplets.end());
   Eigen::SimplicialLLT<Eigen::SparseMatrix<double>> llt(A);

@@ -68,7 +68,7 @@ class OverdampedImplicit final : public Integrator {
   // force sits at the cap mu f_N against a slip of sign +1 or -1 along t (Slide).
   enum class Coulomb : int8_t { Stick, SlidePositive, SlideNegative };
   struct ContactRows {
-    int32_t first, count;  // its entries in rows_
+    int32_t first, count;  // its entries in rows_ (none for a free pair: see FreePair)
     double knDt, ktDt;     // 0 unless the contact touches at the end (and, for ktDt, sticks)
     double gn, gt;         // relative velocity of the known motions alone
     double fnLinear;       // k_n (R_i + R_j - r) at the start: < 0 for a gap
@@ -81,7 +81,7 @@ class OverdampedImplicit final : public Integrator {
     int32_t freePair;                      // its entry in freePairs_, or -1
   };
   // A contact between two free disks, most of them: its rows follow from the normal alone
-  // (x, y, R domega of each disk), so the operator applies it without reading rows_.
+  // (x, y, R domega of each disk), so they are applied from it and not stored in rows_.
   struct FreePair {
     int32_t i, j;  // the disks' first unknowns
     double nx, ny;
@@ -102,6 +102,7 @@ class OverdampedImplicit final : public Integrator {
   void applyOperator(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;  // y = (C + dt K) x
   template <bool Rotation>
   void applyFreePairs(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;  // y += dt K x
+  Eigen::VectorXd operatorDiagonal() const;
   void solveConjugateGradient(const Eigen::VectorXd& guess, double tolerance);
   void solveCholesky();
 
