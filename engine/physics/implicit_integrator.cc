@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 
 #include "engine/physics/cg_kernels.h"
 #include "engine/physics/disk_move.h"
@@ -17,10 +18,16 @@ constexpr double kCandidateGap = 0.1;
 namespace {
 
 using FreePair = OverdampedImplicit::FreePair;
+using WallPair = OverdampedImplicit::WallPair;
+// One unknown's entries in a contact's rows of B, for the Cholesky factorisation's assembly.
+struct Row {
+  int32_t dof;
+  double normal, tangential;
+};
 
-// A free pair's two rows of B (see FreePair), applied without storing them: the relative
+// A pair's rows of B (see FreePair, WallPair), applied without storing them: the relative
 // velocity of its contact point in the unknowns x, and a force (fn along n, ft along t) onto
-// the two disks' unknowns y.
+// the unknowns y.
 template <bool Rotation>
 [[gnu::always_inline]] inline RelativeVelocity pairVelocity(const FreePair& c, const double* x) {
   const double spinSum = Rotation ? x[c.i + 2] + x[c.j + 2] : 0.0;
@@ -33,19 +40,58 @@ template <bool Rotation>
   y[c.j] += fx, y[c.j + 1] += fy, y[c.i] -= fx, y[c.i + 1] -= fy;
   if (Rotation) y[c.j + 2] -= ft, y[c.i + 2] -= ft;
 }
-RelativeVelocity pairVelocity(const FreePair& c, const double* x, bool rotation) {
+// The grain moves only with the top wall's height, and does not turn.
+template <bool Rotation>
+[[gnu::always_inline]] inline RelativeVelocity pairVelocity(const WallPair& c, const double* x) {
+  const double wallVy = c.wall >= 0 ? x[c.wall] : 0.0;
+  return relativeVelocity(c.side * x[c.disk], c.side * (x[c.disk + 1] - wallVy), c.nx, c.ny,
+                          Rotation ? x[c.disk + 2] : 0.0);
+}
+template <bool Rotation>
+[[gnu::always_inline]] inline void addPairForce(const WallPair& c, double fn, double ft,
+                                                double* y) {
+  const double fx = c.nx * fn - c.ny * ft, fy = c.ny * fn + c.nx * ft;
+  y[c.disk] += c.side * fx, y[c.disk + 1] += c.side * fy;
+  if (Rotation) y[c.disk + 2] -= ft;
+  if (c.wall >= 0) y[c.wall] -= c.side * fy;
+}
+template <typename Pair>
+RelativeVelocity pairVelocity(const Pair& c, const double* x, bool rotation) {
   return rotation ? pairVelocity<true>(c, x) : pairVelocity<false>(c, x);
 }
-void addPairForce(const FreePair& c, double fn, double ft, double* y, bool rotation) {
+template <typename Pair>
+void addPairForce(const Pair& c, double fn, double ft, double* y, bool rotation) {
   rotation ? addPairForce<true>(c, fn, ft, y) : addPairForce<false>(c, fn, ft, y);
 }
-// The same rows stored, for the Cholesky factorisation's assembly.
-void appendPairRows(const FreePair& c, bool rotation, std::vector<OverdampedImplicit::Row>& rows) {
-  for (const auto& [dof, sign] : {std::pair{c.j, 1.0}, std::pair{c.i, -1.0}}) {
-    rows.push_back({dof, sign * c.nx, -sign * c.ny});
-    rows.push_back({dof + 1, sign * c.ny, sign * c.nx});
-    if (rotation) rows.push_back({dof + 2, 0.0, -1.0});
+// The diagonal of the pair's share of dt K.
+template <typename Pair>
+void addPairDiagonal(const Pair& c, double* diag, bool rotation) {
+  const double xx = c.knDt * c.nx * c.nx + c.ktDt * c.ny * c.ny;
+  const double yy = c.knDt * c.ny * c.ny + c.ktDt * c.nx * c.nx;
+  auto disk = [&](int32_t d) {
+    diag[d] += xx, diag[d + 1] += yy;
+    if (rotation) diag[d + 2] += c.ktDt;
+  };
+  if constexpr (std::is_same_v<Pair, FreePair>) {
+    disk(c.i), disk(c.j);
+  } else {
+    disk(c.disk);
+    if (c.wall >= 0) diag[c.wall] += yy;
   }
+}
+void appendDiskRows(int32_t dof, double side, double nx, double ny, bool rotation,
+                    std::vector<Row>& rows) {
+  rows.push_back({dof, side * nx, -side * ny});
+  rows.push_back({dof + 1, side * ny, side * nx});
+  if (rotation) rows.push_back({dof + 2, 0.0, -1.0});
+}
+void appendPairRows(const FreePair& c, bool rotation, std::vector<Row>& rows) {
+  appendDiskRows(c.j, 1.0, c.nx, c.ny, rotation, rows);
+  appendDiskRows(c.i, -1.0, c.nx, c.ny, rotation, rows);
+}
+void appendPairRows(const WallPair& c, bool rotation, std::vector<Row>& rows) {
+  appendDiskRows(c.disk, c.side, c.nx, c.ny, rotation, rows);
+  if (c.wall >= 0) rows.push_back({c.wall, -c.side * c.ny, -c.side * c.nx});
 }
 
 }  // namespace
@@ -58,12 +104,13 @@ void OverdampedImplicit::collectContacts(const State& s, const NeighborList& nl,
   const bool friction = in.law.friction() && nl.xi.size() == nl.pairs.size();
   const double dt = in.dt, kn = in.law.kn, kt = in.law.kt;
   contacts_.clear();
-  rows_.clear();
   freePairs_.clear();
+  wallPairs_.clear();
   for (size_t i = 0; i + 1 < nl.start.size(); ++i)
     for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
       const PairState& pk = nl.pairs[k];
       const auto j = static_cast<size_t>(pk.partner);
+      if (dof_[i] < 0 && dof_[j] < 0) continue;  // two wall grains: the solve moves neither
       const double rc = p.R[i] + p.R[j];
       double nx = pk.nx, ny = pk.ny, fnLinear = pk.fn;
       if (pk.fn <= 0) {  // a gap: the force pass left no normal
@@ -73,31 +120,6 @@ void OverdampedImplicit::collectContacts(const State& s, const NeighborList& nl,
         nx = dx / r, ny = dy / r;
         fnLinear = kn * (rc - r);
       }
-      const bool freePair = dof_[i] >= 0 && dof_[j] >= 0;  // its rows follow from n alone
-      const auto first = static_cast<int32_t>(rows_.size());
-      auto add = [&](int32_t dof, double cn, double ct) {
-        for (size_t r = first; r < rows_.size(); ++r)
-          if (rows_[r].dof == dof) {  // both grains of the top wall: one unknown
-            rows_[r].normal += cn, rows_[r].tangential += ct;
-            return;
-          }
-        rows_.push_back({dof, cn, ct});
-      };
-      auto addGrain = [&](size_t q, double sign) {  // +1 for j, -1 for i
-        if (dof_[q] >= 0) {
-          add(dof_[q], sign * nx, -sign * ny);
-          add(dof_[q] + 1, sign * ny, sign * nx);
-          if (friction) add(dof_[q] + 2, 0.0, -1.0);
-        } else if (wallDof_ >= 0 && p.kind[q] == static_cast<uint8_t>(Kind::TopWall)) {
-          add(wallDof_, sign * ny, sign * nx);
-        }
-      };
-      if (!freePair) addGrain(j, 1.0), addGrain(i, -1.0);
-      const auto count = static_cast<int32_t>(rows_.size()) - first;
-      if (count == 0 && !freePair) {  // two grains of one wall
-        rows_.resize(first);
-        continue;
-      }
       const auto g = relativeVelocity(knownVx_[j] - knownVx_[i], knownVy_[j] - knownVy_[i], nx, ny,
                                       p.R[i] * knownW_[i] + p.R[j] * knownW_[j]);
       const bool touching = pk.fn > 0;
@@ -106,7 +128,6 @@ void OverdampedImplicit::collectContacts(const State& s, const NeighborList& nl,
       if (friction && touching && pk.sliding)
         state = xi > 0 ? Coulomb::SlidePositive : Coulomb::SlideNegative;
       ContactRows c{};
-      c.first = first, c.count = count;
       c.knDt = kn * dt;
       c.gn = g.normal, c.gt = g.tangential;
       c.fnLinear = fnLinear;
@@ -114,10 +135,17 @@ void OverdampedImplicit::collectContacts(const State& s, const NeighborList& nl,
       c.fnEnd = pk.fn;
       c.touching = touching, c.fresh = !touching;
       c.coulomb = state;
-      c.freePair = -1;
-      if (freePair) {
+      c.freePair = c.wallPair = -1;
+      if (dof_[i] >= 0 && dof_[j] >= 0) {
         c.freePair = static_cast<int32_t>(freePairs_.size());
         freePairs_.push_back({dof_[i], dof_[j], nx, ny, 0.0, 0.0});
+      } else {
+        const size_t disk = dof_[j] >= 0 ? j : i, grain = disk == j ? i : j;
+        const bool wallSolved =
+            wallDof_ >= 0 && p.kind[grain] == static_cast<uint8_t>(Kind::TopWall);
+        c.wallPair = static_cast<int32_t>(wallPairs_.size());
+        wallPairs_.push_back(
+            {dof_[disk], wallSolved ? wallDof_ : -1, disk == j ? 1.0 : -1.0, nx, ny, 0.0, 0.0});
       }
       contacts_.push_back(c);
     }
@@ -126,7 +154,7 @@ void OverdampedImplicit::collectContacts(const State& s, const NeighborList& nl,
 void OverdampedImplicit::applyContactStates(const StepInputs& in) {
   b_ = forces_;
   touchingFreePairs_.clear();
-  touchingWallContacts_.clear();
+  touchingWallPairs_.clear();
   const double knDt = in.law.kn * in.dt, ktDt = in.law.kt * in.dt, mu = in.law.mu;
   const bool friction = in.law.friction();
   for (ContactRows& c : contacts_) {
@@ -147,17 +175,17 @@ void OverdampedImplicit::applyContactStates(const StepInputs& in) {
         dft = (c.coulomb == Coulomb::SlidePositive ? -mu : mu) * std::max(0.0, c.fnEnd) - c.ft;
       }
     }
-    if (c.freePair >= 0) addPairForce(freePairs_[c.freePair], dfn, dft, b_.data(), friction_);
-    for (int32_t r = c.first; r < c.first + c.count; ++r)
-      b_[rows_[r].dof] += rows_[r].normal * dfn + rows_[r].tangential * dft;
-    if (c.knDt == 0) continue;  // open at the end: nothing in K
-    if (c.freePair >= 0) {      // in contacts_' order, as freePairs_
-      FreePair f = freePairs_[c.freePair];
-      f.knDt = c.knDt, f.ktDt = c.ktDt;
-      touchingFreePairs_.push_back(f);
-    } else {
-      touchingWallContacts_.push_back(static_cast<int32_t>(&c - contacts_.data()));
-    }
+    // K holds those in touch at the end, in contacts_' order.
+    auto apply = [&](const auto& pair, auto& touching) {
+      addPairForce(pair, dfn, dft, b_.data(), friction_);
+      if (c.knDt == 0) return;
+      touching.push_back(pair);
+      touching.back().knDt = c.knDt, touching.back().ktDt = c.ktDt;
+    };
+    if (c.freePair >= 0)
+      apply(freePairs_[c.freePair], touchingFreePairs_);
+    else
+      apply(wallPairs_[c.wallPair], touchingWallPairs_);
   }
 }
 
@@ -171,13 +199,10 @@ void OverdampedImplicit::applyContactStates(const StepInputs& in) {
 OverdampedImplicit::StateUpdate OverdampedImplicit::updateContactStates(const StepInputs& in) {
   StateUpdate update;
   for (ContactRows& c : contacts_) {
-    double un = c.gn, ut = c.gt;
-    if (c.freePair >= 0) {
-      const RelativeVelocity g = pairVelocity(freePairs_[c.freePair], u_.data(), friction_);
-      un += g.normal, ut += g.tangential;
-    }
-    for (int32_t r = c.first; r < c.first + c.count; ++r)
-      un += rows_[r].normal * u_[rows_[r].dof], ut += rows_[r].tangential * u_[rows_[r].dof];
+    const RelativeVelocity g = c.freePair >= 0
+                                   ? pairVelocity(freePairs_[c.freePair], u_.data(), friction_)
+                                   : pairVelocity(wallPairs_[c.wallPair], u_.data(), friction_);
+    const double un = c.gn + g.normal, ut = c.gt + g.tangential;
     c.fnEnd = c.fnLinear - in.law.kn * in.dt * un;
     bool contradicted = false;
     if (c.touching != (c.fnEnd > 0)) {
@@ -211,49 +236,33 @@ OverdampedImplicit::StateUpdate OverdampedImplicit::updateContactStates(const St
   return update;
 }
 
-// A free pair's two rows are B's: the relative velocity of its contact point along n and t,
-// and its force back onto the two disks (rotation unknowns R domega, one tangential row each).
+// Each pair in touch: the relative velocity of its contact point along n and t, and its force
+// back (rotation unknowns R domega, one tangential row per disk).
 template <bool Rotation>
-void OverdampedImplicit::applyFreePairs(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
-  for (const FreePair& c : touchingFreePairs_) {
-    const RelativeVelocity g = pairVelocity<Rotation>(c, x.data());
-    addPairForce<Rotation>(c, c.knDt * g.normal, c.ktDt * g.tangential, y.data());
-  }
+void OverdampedImplicit::applyPairs(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
+  auto apply = [&](const auto& pairs) {
+    for (const auto& c : pairs) {
+      const RelativeVelocity g = pairVelocity<Rotation>(c, x.data());
+      addPairForce<Rotation>(c, c.knDt * g.normal, c.ktDt * g.tangential, y.data());
+    }
+  };
+  apply(touchingFreePairs_);
+  apply(touchingWallPairs_);
 }
 
 void OverdampedImplicit::applyOperator(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
   y = drag_.cwiseProduct(x);
   if (friction_)
-    applyFreePairs<true>(x, y);
+    applyPairs<true>(x, y);
   else
-    applyFreePairs<false>(x, y);
-  const Row* rows = rows_.data();
-  for (const int32_t k : touchingWallContacts_) {
-    const ContactRows& c = contacts_[k];
-    double un = 0, ut = 0;
-    for (int32_t r = c.first; r < c.first + c.count; ++r)
-      un += rows[r].normal * x[rows[r].dof], ut += rows[r].tangential * x[rows[r].dof];
-    const double fn = c.knDt * un, ft = c.ktDt * ut;
-    for (int32_t r = c.first; r < c.first + c.count; ++r)
-      y[rows[r].dof] += rows[r].normal * fn + rows[r].tangential * ft;
-  }
+    applyPairs<false>(x, y);
 }
 
 // The Jacobi preconditioner's diagonal: C + dt K's, from the pairs in touch.
 Eigen::VectorXd OverdampedImplicit::operatorDiagonal() const {
   Eigen::VectorXd diag = drag_;
-  for (const FreePair& c : touchingFreePairs_) {
-    const double xx = c.knDt * c.nx * c.nx + c.ktDt * c.ny * c.ny;
-    const double yy = c.knDt * c.ny * c.ny + c.ktDt * c.nx * c.nx;
-    diag[c.i] += xx, diag[c.i + 1] += yy, diag[c.j] += xx, diag[c.j + 1] += yy;
-    if (friction_) diag[c.i + 2] += c.ktDt, diag[c.j + 2] += c.ktDt;
-  }
-  for (const int32_t k : touchingWallContacts_) {
-    const ContactRows& c = contacts_[k];
-    for (int32_t r = c.first; r < c.first + c.count; ++r)
-      diag[rows_[r].dof] += c.knDt * rows_[r].normal * rows_[r].normal +
-                            c.ktDt * rows_[r].tangential * rows_[r].tangential;
-  }
+  for (const FreePair& c : touchingFreePairs_) addPairDiagonal(c, diag.data(), friction_);
+  for (const WallPair& c : touchingWallPairs_) addPairDiagonal(c, diag.data(), friction_);
   return diag;
 }
 
@@ -292,8 +301,11 @@ void OverdampedImplicit::solveCholesky() {
   for (Eigen::Index a = 0; a < drag_.size(); ++a) triplets.emplace_back(a, a, drag_[a]);
   std::vector<Row> rows;
   for (const ContactRows& c : contacts_) {
-    rows.assign(rows_.begin() + c.first, rows_.begin() + c.first + c.count);
-    if (c.freePair >= 0) appendPairRows(freePairs_[c.freePair], friction_, rows);
+    rows.clear();
+    if (c.freePair >= 0)
+      appendPairRows(freePairs_[c.freePair], friction_, rows);
+    else
+      appendPairRows(wallPairs_[c.wallPair], friction_, rows);
     for (const Row& r : rows)
       for (const Row& t : rows) {
         const double v = c.knDt * r.normal * t.normal + c.ktDt * r.tangential * t.tangential;

@@ -58,34 +58,37 @@ class OverdampedImplicit final : public Integrator {
   StepRecord step(State& s, NeighborList& nl, Boundary* boundary, const StepInputs& in) override;
   const ImplicitSolveStats& lastSolve() const { return stats_; }
 
-  // One contact's two rows of B (relative normal and tangential velocity of the contact point
-  // in the unknowns), with the contact's stiffnesses times dt: K dt = B^T diag(kn, kt) B dt.
-  struct Row {
-    int32_t dof;
-    double normal, tangential;
-  };
   // Coulomb state of a contact over the step: its tangential spring holds (Stick), or its
   // force sits at the cap mu f_N against a slip of sign +1 or -1 along t (Slide).
   enum class Coulomb : int8_t { Stick, SlidePositive, SlideNegative };
   struct ContactRows {
-    int32_t first, count;  // its entries in rows_ (none for a free pair: see FreePair)
-    double knDt, ktDt;     // 0 unless the contact touches at the end (and, for ktDt, sticks)
-    double gn, gt;         // relative velocity of the known motions alone
-    double fnLinear;       // k_n (R_i + R_j - r) at the start: < 0 for a gap
-    double fn, ft, xi;     // the force pass's forces (0 for a gap) and tangential spring
-    double fnEnd;          // f_N at the end of the step, from the last solve
-    bool touching;         // in touch at the end of the step
-    bool fresh;            // a gap at the start: no tangential force over this step
+    double knDt, ktDt;  // 0 unless the contact touches at the end (and, for ktDt, sticks)
+    double gn, gt;      // relative velocity of the known motions alone
+    double fnLinear;    // k_n (R_i + R_j - r) at the start: < 0 for a gap
+    double fn, ft, xi;  // the force pass's forces (0 for a gap) and tangential spring
+    double fnEnd;       // f_N at the end of the step, from the last solve
+    bool touching;      // in touch at the end of the step
+    bool fresh;         // a gap at the start: no tangential force over this step
     Coulomb coulomb;
     bool switchedNormal, switchedCoulomb;  // this step's solves changed that state already
-    int32_t freePair;                      // its entry in freePairs_, or -1
+    int32_t freePair, wallPair;            // its entry in freePairs_ or wallPairs_ (the other -1)
   };
-  // A contact between two free disks, most of them: its rows follow from the normal alone
-  // (x, y, R domega of each disk), so they are applied from it and not stored in rows_.
+  // A contact's two rows of B (relative normal and tangential velocity of the contact point in
+  // the unknowns; K dt = B^T diag(kn dt, kt dt) B) follow from its normal alone, so they are
+  // applied, not stored. Between two free disks, most of them (x, y, R domega of each disk):
   struct FreePair {
     int32_t i, j;  // the disks' first unknowns
     double nx, ny;
     double knDt, ktDt;  // set in touchingFreePairs_ only; freePairs_ holds the geometry
+  };
+  // Between a free disk and a wall grain: the disk's rows, and the top wall's height when it
+  // is solved.
+  struct WallPair {
+    int32_t disk;  // the disk's first unknown
+    int32_t wall;  // the top wall's v_y unknown, or -1 (a bottom grain, or the wall held)
+    double side;   // +1 if the disk is the pair's j, -1 if its i
+    double nx, ny;
+    double knDt, ktDt;  // as FreePair's
   };
 
  private:
@@ -101,7 +104,7 @@ class OverdampedImplicit final : public Integrator {
   void solveOnce(const Eigen::VectorXd& guess, double tolerance);
   void applyOperator(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;  // y = (C + dt K) x
   template <bool Rotation>
-  void applyFreePairs(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;  // y += dt K x
+  void applyPairs(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;  // y += dt K x
   Eigen::VectorXd operatorDiagonal() const;
   void solveConjugateGradient(const Eigen::VectorXd& guess, double tolerance);
   void solveCholesky();
@@ -113,13 +116,13 @@ class OverdampedImplicit final : public Integrator {
   int32_t wallDof_ = -1;                            // the top wall's v_y; -1 when explicit
   std::vector<double> knownVx_, knownVy_, knownW_;  // V^known per particle
   std::vector<ContactRows> contacts_;
-  std::vector<Row> rows_;
   std::vector<FreePair> freePairs_;
-  std::vector<FreePair> touchingFreePairs_;    // those in touch at the end: what K holds
-  std::vector<int32_t> touchingWallContacts_;  // K's rest: contacts_ with a wall grain, in touch
-  bool friction_ = false;                      // unknowns per disk: 3 with friction, else 2
-  Eigen::VectorXd drag_;                       // C, the diagonal
-  Eigen::VectorXd forces_, b_, u_;             // forces_: F(x) per unknown
+  std::vector<WallPair> wallPairs_;
+  std::vector<FreePair> touchingFreePairs_;  // those in touch at the end: what K holds
+  std::vector<WallPair> touchingWallPairs_;
+  bool friction_ = false;           // unknowns per disk: 3 with friction, else 2
+  Eigen::VectorXd drag_;            // C, the diagonal
+  Eigen::VectorXd forces_, b_, u_;  // forces_: F(x) per unknown
 };
 
 }  // namespace shearlab
