@@ -186,33 +186,44 @@ TEST(Implicit, MoreRoundsLeaveFewerContactsUnsettled) {
 
 TEST(Implicit, MoreRoundsDoNotMakeContactsChatter) {
   // On the fast route at low J (substeps of ~25 contact times), the work of the imposed shear
-  // goes into drag, sliding and rolling: P_ext = D_visc + D_slid + D_roll up to the scheme's
-  // D_int and the springs' stored energy, a few percent. A contact that flips between two
-  // states round after round moves as the last round assumed, against the state the next force
-  // pass finds, and pumps energy through its spring: a round rule that let contacts switch
-  // back missed the balance by 6% at three rounds and made D_visc 2,000 P_ext at eight
-  // (docs/accuracy.md "Deciding rounds").
+  // goes into drag, sliding and rolling, and the normal springs' stored energy: P_ext = D_visc
+  // + D_slid + D_roll + dE/dt up to the scheme's D_int, a few percent. A contact that flips
+  // between two states round after round moves as the last round assumed, against the state the
+  // next force pass finds, and pumps energy through its spring: a round rule that let contacts
+  // switch back missed the balance by 6% at three rounds and made D_visc 2,000 P_ext at eight
+  // (docs/accuracy.md "Deciding rounds"). One window of 400 steps at 300 disks is chaotic (a
+  // rearrangement there put 9% into D_int at one seed of six, 4% at another with rounding
+  // alone changed), so the balance is taken over six seeds.
   for (int64_t rounds : {3, 4, 8}) {
-    Scene sc = implicitScene(30.0, 0.5, 1e-4, 300);
-    sc.adaptive_dt = true;
-    sc.adaptive_displacement = 5;
-    sc.implicit_rounds = rounds;
-    sc.preshear_strain = 0.05;
-    Simulation sim(sc);
-    sim.finishPreparation();
-    while (sim.inPreshear()) sim.advance(1);
-    sim.advance(200);
-    double P = 0, Dvisc = 0, Dcont = 0;
-    for (int k = 0; k < 400; ++k) {
-      sim.advance(1);
-      // Each step's substeps, weighted; the contacts' lagged power telescopes over the window.
-      const StepRecord& r = sim.lastStep();
-      P += r.P_ext, Dvisc += r.D_visc;
-      Dcont += r.previousContacts.sliding + r.previousContacts.rolling;
+    double meanImbalance = 0;
+    const int seeds = 6;
+    for (int seed = 1; seed <= seeds; ++seed) {
+      Scene sc = implicitScene(30.0, 0.5, 1e-4, 300);
+      sc.seed = static_cast<uint64_t>(seed);
+      sc.adaptive_dt = true;
+      sc.adaptive_displacement = 5;
+      sc.implicit_rounds = rounds;
+      sc.preshear_strain = 0.05;
+      Simulation sim(sc);
+      sim.finishPreparation();
+      while (sim.inPreshear()) sim.advance(1);
+      sim.advance(200);
+      // Each step's rates (its substeps weighted) times its length.
+      const double dt = sc.dt();
+      const double stored0 = testing::normalElasticEnergy(sim.neighbors(), sc.kn());
+      double P = 0, Dvisc = 0, Dcont = 0;
+      for (int k = 0; k < 400; ++k) {
+        sim.advance(1);
+        const StepRecord& r = sim.lastStep();
+        P += r.P_ext * dt, Dvisc += r.D_visc * dt;
+        Dcont += (r.previousContacts.sliding + r.previousContacts.rolling) * dt;
+      }
+      const double stored = testing::normalElasticEnergy(sim.neighbors(), sc.kn()) - stored0;
+      ASSERT_GT(P, 0) << "rounds " << rounds << " seed " << seed;
+      EXPECT_LT(Dvisc, P) << "rounds " << rounds << " seed " << seed;
+      meanImbalance += std::abs(P - Dvisc - Dcont - stored) / P / seeds;
     }
-    ASSERT_GT(P, 0) << "rounds " << rounds;
-    EXPECT_LT(Dvisc, P) << "rounds " << rounds;
-    EXPECT_LT(std::abs(P - Dvisc - Dcont) / P, 0.05) << "rounds " << rounds;
+    EXPECT_LT(meanImbalance, 0.04) << "rounds " << rounds;
   }
 }
 

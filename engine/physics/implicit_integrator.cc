@@ -151,15 +151,17 @@ void OverdampedImplicit::collectContacts(const State& s, const NeighborList& nl,
     }
 }
 
-void OverdampedImplicit::applyContactStates(const StepInputs& in) {
-  b_ = forces_;
+void OverdampedImplicit::applyContactStates(const StepInputs& in, bool updateResidual) {
+  if (!updateResidual) b_ = forces_;
   touchingFreePairs_.clear();
   touchingWallPairs_.clear();
+  diag_ = drag_;
   const double knDt = in.law.kn * in.dt, ktDt = in.law.kt * in.dt, mu = in.law.mu;
   const bool friction = in.law.friction();
   for (ContactRows& c : contacts_) {
     // Force changes over the step that the state fixes, and the stiffnesses it leaves.
     double dfn = 0, dft = 0;
+    const double lastKnDt = c.knDt, lastKtDt = c.ktDt, lastDfn = c.dfn, lastDft = c.dft;
     c.knDt = c.ktDt = 0;
     if (!c.touching) {  // open at the end: whatever the force pass found goes
       dfn = -c.fn, dft = -c.ft;
@@ -175,12 +177,21 @@ void OverdampedImplicit::applyContactStates(const StepInputs& in) {
         dft = (c.coulomb == Coulomb::SlidePositive ? -mu : mu) * std::max(0.0, c.fnEnd) - c.ft;
       }
     }
-    // K holds those in touch at the end, in contacts_' order.
+    c.dfn = dfn, c.dft = dft;
+    // b, and r = b - A u by the changes alone (u the last solve's; A u's share of this contact,
+    // B^T diag(kn dt, kt dt) B u); K holds those in touch at the end, in contacts_' order.
     auto apply = [&](const auto& pair, auto& touching) {
-      addPairForce(pair, dfn, dft, b_.data(), friction_);
+      if (!updateResidual) {
+        addPairForce(pair, dfn, dft, b_.data(), friction_);
+      } else if (dfn != lastDfn || dft != lastDft || c.knDt != lastKnDt || c.ktDt != lastKtDt) {
+        addPairForce(pair, dfn - lastDfn, dft - lastDft, b_.data(), friction_);
+        addPairForce(pair, dfn - lastDfn - (c.knDt - lastKnDt) * c.solvedUn,
+                     dft - lastDft - (c.ktDt - lastKtDt) * c.solvedUt, r_.data(), friction_);
+      }
       if (c.knDt == 0) return;
       touching.push_back(pair);
       touching.back().knDt = c.knDt, touching.back().ktDt = c.ktDt;
+      addPairDiagonal(touching.back(), diag_.data(), friction_);
     };
     if (c.freePair >= 0)
       apply(freePairs_[c.freePair], touchingFreePairs_);
@@ -202,6 +213,7 @@ OverdampedImplicit::StateUpdate OverdampedImplicit::updateContactStates(const St
     const RelativeVelocity g = c.freePair >= 0
                                    ? pairVelocity(freePairs_[c.freePair], u_.data(), friction_)
                                    : pairVelocity(wallPairs_[c.wallPair], u_.data(), friction_);
+    c.solvedUn = g.normal, c.solvedUt = g.tangential;
     const double un = c.gn + g.normal, ut = c.gt + g.tangential;
     c.fnEnd = c.fnLinear - in.law.kn * in.dt * un;
     bool contradicted = false;
@@ -258,23 +270,18 @@ void OverdampedImplicit::applyOperator(const Eigen::VectorXd& x, Eigen::VectorXd
     applyPairs<false>(x, y);
 }
 
-// The Jacobi preconditioner's diagonal: C + dt K's, from the pairs in touch.
-Eigen::VectorXd OverdampedImplicit::operatorDiagonal() const {
-  Eigen::VectorXd diag = drag_;
-  for (const FreePair& c : touchingFreePairs_) addPairDiagonal(c, diag.data(), friction_);
-  for (const WallPair& c : touchingWallPairs_) addPairDiagonal(c, diag.data(), friction_);
-  return diag;
-}
-
-void OverdampedImplicit::solveConjugateGradient(const Eigen::VectorXd& guess, double tolerance) {
-  // Jacobi-preconditioned CG, from the last step's velocities.
-  const Eigen::VectorXd invDiag = operatorDiagonal().cwiseInverse();
+void OverdampedImplicit::solveConjugateGradient(const Eigen::VectorXd* guess, double tolerance) {
+  // Jacobi-preconditioned CG, from the last step's velocities or the last round's solution.
+  const Eigen::VectorXd invDiag = diag_.cwiseInverse();
   const auto m = static_cast<size_t>(b_.size());
   const double bNorm = b_.norm();
-  u_ = guess;
-  Eigen::VectorXd r(b_.size()), q(b_.size());
-  applyOperator(u_, q);
-  r = b_ - q;
+  Eigen::VectorXd q(b_.size());
+  if (guess) {
+    u_ = *guess;
+    applyOperator(u_, q);
+    r_ = b_ - q;
+  }
+  Eigen::VectorXd& r = r_;
   Eigen::VectorXd d = invDiag.cwiseProduct(r);
   double rr = dotProduct(r.data(), r.data(), m), rz = dotProduct(r.data(), d.data(), m);
   const double target2 = tolerance * tolerance * bNorm * bNorm;
@@ -328,7 +335,7 @@ double toleranceOfStep(double tolerance, double stepOverContactTime) {
   return std::min(kImplicitLoosestTolerance, tolerance * scale);
 }
 
-void OverdampedImplicit::solveOnce(const Eigen::VectorXd& guess, double tolerance) {
+void OverdampedImplicit::solveOnce(const Eigen::VectorXd* guess, double tolerance) {
   if (settings_.kind == ImplicitSolverKind::Cholesky)
     solveCholesky();
   else
@@ -405,9 +412,11 @@ StepRecord OverdampedImplicit::step(State& s, NeighborList& nl, Boundary* bounda
   int64_t iterations = 0;
   const double stepOverContactTime = in.dt * in.law.kn / cd;
   const double tolerance = toleranceOfStep(settings_.tolerance, stepOverContactTime);
+  const bool cg = settings_.kind == ImplicitSolverKind::ConjugateGradient;
   for (int round = 0; round < settings_.maxRounds; ++round) {
-    applyContactStates(in);
-    solveOnce(round == 0 ? guess : u_, tolerance);
+    const bool residualKnown = round > 0 && cg;  // the last solve's, updated by the switches
+    applyContactStates(in, residualKnown);
+    solveOnce(residualKnown ? nullptr : &guess, tolerance);
     iterations += stats_.iterations;
     ++stats_.solves;
     const StateUpdate update = updateContactStates(in);

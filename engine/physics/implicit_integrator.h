@@ -62,13 +62,15 @@ class OverdampedImplicit final : public Integrator {
   // force sits at the cap mu f_N against a slip of sign +1 or -1 along t (Slide).
   enum class Coulomb : int8_t { Stick, SlidePositive, SlideNegative };
   struct ContactRows {
-    double knDt, ktDt;  // 0 unless the contact touches at the end (and, for ktDt, sticks)
-    double gn, gt;      // relative velocity of the known motions alone
-    double fnLinear;    // k_n (R_i + R_j - r) at the start: < 0 for a gap
-    double fn, ft, xi;  // the force pass's forces (0 for a gap) and tangential spring
-    double fnEnd;       // f_N at the end of the step, from the last solve
-    bool touching;      // in touch at the end of the step
-    bool fresh;         // a gap at the start: no tangential force over this step
+    double knDt, ktDt;          // 0 unless the contact touches at the end (and, for ktDt, sticks)
+    double gn, gt;              // relative velocity of the known motions alone
+    double fnLinear;            // k_n (R_i + R_j - r) at the start: < 0 for a gap
+    double fn, ft, xi;          // the force pass's forces (0 for a gap) and tangential spring
+    double fnEnd;               // f_N at the end of the step, from the last solve
+    double solvedUn, solvedUt;  // B u of the last solve (its unknowns' share of the velocity)
+    double dfn, dft;            // the force change that its state fixes (its share of b)
+    bool touching;              // in touch at the end of the step
+    bool fresh;                 // a gap at the start: no tangential force over this step
     Coulomb coulomb;
     bool switchedNormal, switchedCoulomb;  // this step's solves changed that state already
     int32_t freePair, wallPair;            // its entry in freePairs_ or wallPairs_ (the other -1)
@@ -94,19 +96,21 @@ class OverdampedImplicit final : public Integrator {
  private:
   void collectContacts(const State& s, const NeighborList& nl, const StepInputs& in);
   // b = the forces, the known motions' share, and each contact's force change that its state
-  // fixes (a sliding one's to the cap, a separating one's to zero); K from the touching ones.
-  void applyContactStates(const StepInputs& in);
+  // fixes (a sliding one's to the cap, a separating one's to zero); K (and its diagonal) from
+  // the touching ones. After a solve, updateResidual moves b and its residual r by the
+  // contacts that changed alone, which saves the next solve an application of the operator.
+  void applyContactStates(const StepInputs& in, bool updateResidual);
   // Contacts whose state the solution contradicts switch, unless they switched once already.
   struct StateUpdate {
     int switched = 0, contradicted = 0;
   };
   StateUpdate updateContactStates(const StepInputs& in);
-  void solveOnce(const Eigen::VectorXd& guess, double tolerance);
+  // From guess, or with none from u_ and its residual r_.
+  void solveOnce(const Eigen::VectorXd* guess, double tolerance);
   void applyOperator(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;  // y = (C + dt K) x
   template <bool Rotation>
   void applyPairs(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;  // y += dt K x
-  Eigen::VectorXd operatorDiagonal() const;
-  void solveConjugateGradient(const Eigen::VectorXd& guess, double tolerance);
+  void solveConjugateGradient(const Eigen::VectorXd* guess, double tolerance);
   void solveCholesky();
 
   ImplicitSolverSettings settings_;
@@ -120,9 +124,10 @@ class OverdampedImplicit final : public Integrator {
   std::vector<WallPair> wallPairs_;
   std::vector<FreePair> touchingFreePairs_;  // those in touch at the end: what K holds
   std::vector<WallPair> touchingWallPairs_;
-  bool friction_ = false;           // unknowns per disk: 3 with friction, else 2
-  Eigen::VectorXd drag_;            // C, the diagonal
-  Eigen::VectorXd forces_, b_, u_;  // forces_: F(x) per unknown
+  bool friction_ = false;               // unknowns per disk: 3 with friction, else 2
+  Eigen::VectorXd drag_;                // C, the diagonal
+  Eigen::VectorXd diag_;                // C + dt K's diagonal: the preconditioner
+  Eigen::VectorXd forces_, b_, u_, r_;  // forces_: F(x) per unknown; r_ = b_ - A u_
 };
 
 }  // namespace shearlab
