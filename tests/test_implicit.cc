@@ -230,17 +230,18 @@ TEST(Implicit, MoreRoundsDoNotMakeContactsChatter) {
 TEST(Implicit, ToleranceFollowsTheStepBeyondOneContactTime) {
   // A solve need be no more accurate than a share of the step's own first-order error: the
   // scene's tolerance up to one contact time, in proportion to the step beyond it, by at most
-  // 10x and to at most 1e-2.
+  // 20x and to at most 2e-2.
   EXPECT_EQ(toleranceOfStep(1e-3, 0.1), 1e-3);
   EXPECT_EQ(toleranceOfStep(1e-3, 1.0), 1e-3);
   EXPECT_DOUBLE_EQ(toleranceOfStep(1e-3, 4.0), 4e-3);
-  EXPECT_DOUBLE_EQ(toleranceOfStep(1e-3, 30.0), 1e-2);
-  EXPECT_DOUBLE_EQ(toleranceOfStep(1e-6, 30.0), 1e-5);
-  EXPECT_DOUBLE_EQ(toleranceOfStep(1e-2, 3.0), 1e-2);
+  EXPECT_DOUBLE_EQ(toleranceOfStep(1e-3, 15.0), 1.5e-2);
+  EXPECT_DOUBLE_EQ(toleranceOfStep(1e-3, 30.0), 2e-2);
+  EXPECT_DOUBLE_EQ(toleranceOfStep(1e-6, 30.0), 2e-5);
+  EXPECT_DOUBLE_EQ(toleranceOfStep(1e-2, 3.0), 2e-2);
   // In the step: a step of half a contact time solves to the scene's 1e-3, one of four to
   // 4e-3 (the solves stop at the first iterate below it, so the loosest of 60 steps comes close
   // to it: a contact time taken from k_t, half of k_n, would bound it by 2e-3), and substeps of
-  // ~25 contact times stop between 1e-3 and 1e-2.
+  // ~25 contact times stop between 1e-3 and 2e-2.
   auto loosestOf = [](Scene sc) {
     sc.preshear_strain = 0.02;
     Simulation sim(sc);
@@ -260,8 +261,8 @@ TEST(Implicit, ToleranceFollowsTheStepBeyondOneContactTime) {
   large.adaptive_dt = true;
   large.adaptive_displacement = 5;
   const double loosest = loosestOf(large);
-  EXPECT_GT(loosest, 1e-3);
-  EXPECT_LE(loosest, 1e-2);
+  EXPECT_GT(loosest, 1e-2);
+  EXPECT_LE(loosest, 2e-2);
 }
 
 TEST(Implicit, ScenesRecordedWithTheFormerToleranceDefaultStillLoad) {

@@ -46,10 +46,11 @@ struct ImplicitSolveStats {
 // The solves' tolerance at a step of that many contact times. The step's own error grows like
 // the step (backward Euler is first order), so a solve need be no more accurate than a share of
 // it: the tolerance grows like the step from one contact time, by at most kImplicitToleranceGrowth
-// and to at most kImplicitLoosestTolerance (the loosest measured to keep the J = 1e-4 steady state;
-// docs/accuracy.md "The tolerance follows the step"). At a contact time or less it is the scene's.
-inline constexpr double kImplicitToleranceGrowth = 10;
-inline constexpr double kImplicitLoosestTolerance = 1e-2;
+// and to at most kImplicitLoosestTolerance (the loosest measured to keep the J = 1e-4 steady state
+// over six seeds; docs/accuracy.md "The tolerance follows the step", "Fewer instructions per
+// iteration"). At a contact time or less it is the scene's.
+inline constexpr double kImplicitToleranceGrowth = 20;
+inline constexpr double kImplicitLoosestTolerance = 2e-2;
 double toleranceOfStep(double tolerance, double stepOverContactTime);
 
 class OverdampedImplicit final : public Integrator {

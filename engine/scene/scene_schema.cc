@@ -203,8 +203,8 @@ std::vector<FieldSpec> makeFields() {
                            "Implicit, cg: relative residual |b - A u| / |b| at which each solve "
                            "stops (the force balance to that share of the forces), at steps of "
                            "up to one contact time; a longer step, whose own error is larger, "
-                           "loosens it in proportion, by at most 10x and to at most 1e-2.",
-                           1e-14, 1e-2)),  // the top: kImplicitLoosestTolerance
+                           "loosens it in proportion, by at most 20x and to at most 2e-2.",
+                           1e-14, 1e-2)),  // looser fails at small steps (docs/accuracy.md)
       hashedWhenSet(number("implicit_rounds", &Scene::implicit_rounds, "-",
                            "Implicit: the most solves per step that settle the contacts' states "
                            "(touching, sticking, sliding); a contact the last solve still "
