@@ -60,3 +60,9 @@ add_library(shearlab_run STATIC
 )
 find_package(Threads REQUIRED)
 target_link_libraries(shearlab_run PUBLIC shearlab_io Threads::Threads)
+
+# The CG kernels give the same bits on every CPU only if nothing contracts into fused
+# multiply-adds (engine/physics/cg_kernels.h); their vector helpers are inlined, so GCC's note
+# on passing vectors by value does not apply.
+set_source_files_properties(physics/cg_kernels.cc PROPERTIES COMPILE_OPTIONS
+  "-ffp-contract=off;-Wno-psabi")

@@ -193,7 +193,8 @@ TEST(Implicit, MoreRoundsDoNotMakeContactsChatter) {
   // switch back missed the balance by 6% at three rounds and made D_visc 2,000 P_ext at eight
   // (docs/accuracy.md "Deciding rounds"). One window of 400 steps at 300 disks is chaotic (a
   // rearrangement there put 9% into D_int at one seed of six, 4% at another with rounding
-  // alone changed), so the balance is taken over six seeds.
+  // alone changed), so the balance is taken over six seeds, each within 12% (measured: at
+  // most 3.5%), their mean within 4%. The tangential springs' stored energy is left out.
   for (int64_t rounds : {3, 4, 8}) {
     double meanImbalance = 0;
     const int seeds = 6;
@@ -208,7 +209,8 @@ TEST(Implicit, MoreRoundsDoNotMakeContactsChatter) {
       sim.finishPreparation();
       while (sim.inPreshear()) sim.advance(1);
       sim.advance(200);
-      // Each step's rates (its substeps weighted) times its length.
+      // Each step's rates (its substeps weighted) times its length; the contacts' power is the
+      // lagged one, a step behind P_ext and D_visc, which shifts the window by one step of 400.
       const double dt = sc.dt();
       const double stored0 = testing::normalElasticEnergy(sim.neighbors(), sc.kn());
       double P = 0, Dvisc = 0, Dcont = 0;
@@ -221,7 +223,9 @@ TEST(Implicit, MoreRoundsDoNotMakeContactsChatter) {
       const double stored = testing::normalElasticEnergy(sim.neighbors(), sc.kn()) - stored0;
       ASSERT_GT(P, 0) << "rounds " << rounds << " seed " << seed;
       EXPECT_LT(Dvisc, P) << "rounds " << rounds << " seed " << seed;
-      meanImbalance += std::abs(P - Dvisc - Dcont - stored) / P / seeds;
+      const double imbalance = std::abs(P - Dvisc - Dcont - stored) / P;
+      EXPECT_LT(imbalance, 0.12) << "rounds " << rounds << " seed " << seed;
+      meanImbalance += imbalance / seeds;
     }
     EXPECT_LT(meanImbalance, 0.04) << "rounds " << rounds;
   }

@@ -2,42 +2,26 @@
 
 #include <cstring>
 
-// Vec4's helpers are inlined: no vector crosses a call, so GCC's ABI note does not apply.
-#if defined(__GNUC__) && !defined(__clang__)
-#pragma GCC diagnostic ignored "-Wpsabi"
-#endif
-
 namespace shearlab {
 namespace {
 
-// Four doubles in one register where the CPU has them (AVX2), two where it has SSE2 only: the
-// same operations in the same order either way.
+// Four doubles: one register with AVX2, two with SSE2 only; the same operations in the same
+// order either way.
 typedef double Vec4 __attribute__((vector_size(32)));
 
-Vec4 load(const double* p) {
+[[gnu::always_inline]] inline Vec4 load(const double* p) {
   Vec4 v;
   std::memcpy(&v, p, sizeof v);
   return v;
 }
-void store(double* p, Vec4 v) {
+[[gnu::always_inline]] inline void store(double* p, Vec4 v) {
   std::memcpy(p, &v, sizeof v);
 }
-double total(Vec4 s) {
+[[gnu::always_inline]] inline double total(Vec4 s) {
   return (s[0] + s[1]) + (s[2] + s[3]);
 }
 
-}  // namespace
-
-// An AVX2 copy beside the baseline one, chosen at load time. No FMA: a fused multiply-add
-// rounds differently, and a run must not depend on the CPU it ran on.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define SHEARLAB_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define SHEARLAB_VECTOR_CLONES
-#endif
-
-SHEARLAB_VECTOR_CLONES
-double dotProduct(const double* a, const double* b, size_t n) {
+[[gnu::always_inline]] inline double dotBody(const double* a, const double* b, size_t n) {
   Vec4 s = {0, 0, 0, 0};
   size_t i = 0;
   for (; i + 4 <= n; i += 4) s += load(a + i) * load(b + i);
@@ -45,9 +29,9 @@ double dotProduct(const double* a, const double* b, size_t n) {
   return total(s);
 }
 
-SHEARLAB_VECTOR_CLONES
-CgResidualSums cgAdvance(double alpha, const double* d, const double* q, const double* invDiag,
-                         double* u, double* r, size_t n) {
+[[gnu::always_inline]] inline CgResidualSums advanceBody(double alpha, const double* d,
+                                                         const double* q, const double* invDiag,
+                                                         double* u, double* r, size_t n) {
   Vec4 rr = {0, 0, 0, 0}, rz = {0, 0, 0, 0};
   size_t i = 0;
   for (; i + 4 <= n; i += 4) {
@@ -67,11 +51,61 @@ CgResidualSums cgAdvance(double alpha, const double* d, const double* q, const d
   return {total(rr), total(rz)};
 }
 
-SHEARLAB_VECTOR_CLONES
-void cgNewDirection(double beta, const double* invDiag, const double* r, double* d, size_t n) {
+[[gnu::always_inline]] inline void directionBody(double beta, const double* invDiag,
+                                                 const double* r, double* d, size_t n) {
   size_t i = 0;
   for (; i + 4 <= n; i += 4) store(d + i, load(invDiag + i) * load(r + i) + beta * load(d + i));
   for (; i < n; ++i) d[i] = invDiag[i] * r[i] + beta * d[i];
+}
+
+double dotBaseline(const double* a, const double* b, size_t n) {
+  return dotBody(a, b, n);
+}
+CgResidualSums advanceBaseline(double alpha, const double* d, const double* q,
+                               const double* invDiag, double* u, double* r, size_t n) {
+  return advanceBody(alpha, d, q, invDiag, u, r, n);
+}
+void directionBaseline(double beta, const double* invDiag, const double* r, double* d, size_t n) {
+  directionBody(beta, invDiag, r, d, n);
+}
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define SHEARLAB_AVX2_KERNELS 1
+// AVX2 without FMA (target "avx2" does not enable it).
+[[gnu::target("avx2")]] double dotAvx2(const double* a, const double* b, size_t n) {
+  return dotBody(a, b, n);
+}
+[[gnu::target("avx2")]] CgResidualSums advanceAvx2(double alpha, const double* d, const double* q,
+                                                   const double* invDiag, double* u, double* r,
+                                                   size_t n) {
+  return advanceBody(alpha, d, q, invDiag, u, r, n);
+}
+[[gnu::target("avx2")]] void directionAvx2(double beta, const double* invDiag, const double* r,
+                                           double* d, size_t n) {
+  directionBody(beta, invDiag, r, d, n);
+}
+#endif
+
+}  // namespace
+
+const CgKernels& baselineCgKernels() {
+  static const CgKernels kernels{dotBaseline, advanceBaseline, directionBaseline};
+  return kernels;
+}
+
+const CgKernels* avx2CgKernels() {
+#ifdef SHEARLAB_AVX2_KERNELS
+  static const CgKernels kernels{dotAvx2, advanceAvx2, directionAvx2};
+  static const bool supported = __builtin_cpu_supports("avx2");
+  return supported ? &kernels : nullptr;
+#else
+  return nullptr;
+#endif
+}
+
+const CgKernels& cgKernels() {
+  static const CgKernels& chosen = avx2CgKernels() ? *avx2CgKernels() : baselineCgKernels();
+  return chosen;
 }
 
 }  // namespace shearlab

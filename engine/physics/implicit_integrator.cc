@@ -14,6 +14,9 @@ namespace shearlab {
 
 // Pairs closer than this gap (in D) at the start are candidates: a step may close them.
 constexpr double kCandidateGap = 0.1;
+// A round's carried residual departs from b - A u by rounding (~1e-15 of |b| per round): solves
+// to a tighter tolerance than this recompute it.
+constexpr double kCarriedResidualTolerance = 1e-10;
 
 namespace {
 
@@ -97,12 +100,13 @@ void appendPairRows(const WallPair& c, bool rotation, std::vector<Row>& rows) {
 }  // namespace
 
 // Each pair in touch at the start of the step, or close enough that the step may close it:
-// its rows, the relative velocity the known motions alone give, and its state at the start.
+// its pair (free or with a wall grain), the relative velocity the known motions alone give, and
+// its state at the start.
 void OverdampedImplicit::collectContacts(const State& s, const NeighborList& nl,
                                          const StepInputs& in) {
   const Particles& p = s.p;
   const bool friction = in.law.friction() && nl.xi.size() == nl.pairs.size();
-  const double dt = in.dt, kn = in.law.kn, kt = in.law.kt;
+  const double kn = in.law.kn, kt = in.law.kt;
   contacts_.clear();
   freePairs_.clear();
   wallPairs_.clear();
@@ -110,7 +114,9 @@ void OverdampedImplicit::collectContacts(const State& s, const NeighborList& nl,
     for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
       const PairState& pk = nl.pairs[k];
       const auto j = static_cast<size_t>(pk.partner);
-      if (dof_[i] < 0 && dof_[j] < 0) continue;  // two wall grains: the solve moves neither
+      // Two wall grains: left out (only a top and a bottom grain, which never meet, would
+      // move an unknown, the top wall's height).
+      if (dof_[i] < 0 && dof_[j] < 0) continue;
       const double rc = p.R[i] + p.R[j];
       double nx = pk.nx, ny = pk.ny, fnLinear = pk.fn;
       if (pk.fn <= 0) {  // a gap: the force pass left no normal
@@ -127,8 +133,7 @@ void OverdampedImplicit::collectContacts(const State& s, const NeighborList& nl,
       Coulomb state = Coulomb::Stick;
       if (friction && touching && pk.sliding)
         state = xi > 0 ? Coulomb::SlidePositive : Coulomb::SlideNegative;
-      ContactRows c{};
-      c.knDt = kn * dt;
+      Contact c{};
       c.gn = g.normal, c.gt = g.tangential;
       c.fnLinear = fnLinear;
       c.fn = pk.fn, c.ft = -kt * xi, c.xi = xi;
@@ -158,7 +163,7 @@ void OverdampedImplicit::applyContactStates(const StepInputs& in, bool updateRes
   diag_ = drag_;
   const double knDt = in.law.kn * in.dt, ktDt = in.law.kt * in.dt, mu = in.law.mu;
   const bool friction = in.law.friction();
-  for (ContactRows& c : contacts_) {
+  for (Contact& c : contacts_) {
     // Force changes over the step that the state fixes, and the stiffnesses it leaves.
     double dfn = 0, dft = 0;
     const double lastKnDt = c.knDt, lastKtDt = c.ktDt, lastDfn = c.dfn, lastDft = c.dft;
@@ -209,7 +214,7 @@ void OverdampedImplicit::applyContactStates(const StepInputs& in, bool updateRes
 // sliding, its slip reverses); it keeps its second state, and the next force pass settles it.
 OverdampedImplicit::StateUpdate OverdampedImplicit::updateContactStates(const StepInputs& in) {
   StateUpdate update;
-  for (ContactRows& c : contacts_) {
+  for (Contact& c : contacts_) {
     const RelativeVelocity g = c.freePair >= 0
                                    ? pairVelocity(freePairs_[c.freePair], u_.data(), friction_)
                                    : pairVelocity(wallPairs_[c.wallPair], u_.data(), friction_);
@@ -283,19 +288,20 @@ void OverdampedImplicit::solveConjugateGradient(const Eigen::VectorXd* guess, do
   }
   Eigen::VectorXd& r = r_;
   Eigen::VectorXd d = invDiag.cwiseProduct(r);
-  double rr = dotProduct(r.data(), r.data(), m), rz = dotProduct(r.data(), d.data(), m);
+  const CgKernels& kernels = cgKernels();
+  double rr = kernels.dot(r.data(), r.data(), m), rz = kernels.dot(r.data(), d.data(), m);
   const double target2 = tolerance * tolerance * bNorm * bNorm;
   const int64_t maxIterations = std::max<int64_t>(100, 4 * b_.size());
   int64_t it = 0;
   while (rr > target2 && it < maxIterations) {
     applyOperator(d, q);
-    const double alpha = rz / dotProduct(d.data(), q.data(), m);
+    const double alpha = rz / kernels.dot(d.data(), q.data(), m);
     const CgResidualSums sums =
-        cgAdvance(alpha, d.data(), q.data(), invDiag.data(), u_.data(), r.data(), m);
+        kernels.advance(alpha, d.data(), q.data(), invDiag.data(), u_.data(), r.data(), m);
     rr = sums.rr;
     ++it;
     if (rr <= target2) break;
-    cgNewDirection(sums.rz / rz, invDiag.data(), r.data(), d.data(), m);
+    kernels.newDirection(sums.rz / rz, invDiag.data(), r.data(), d.data(), m);
     rz = sums.rz;
   }
   stats_.iterations = it;
@@ -307,7 +313,7 @@ void OverdampedImplicit::solveCholesky() {
   triplets.reserve(drag_.size() + 36 * contacts_.size());
   for (Eigen::Index a = 0; a < drag_.size(); ++a) triplets.emplace_back(a, a, drag_[a]);
   std::vector<Row> rows;
-  for (const ContactRows& c : contacts_) {
+  for (const Contact& c : contacts_) {
     rows.clear();
     if (c.freePair >= 0)
       appendPairRows(freePairs_[c.freePair], friction_, rows);
@@ -414,7 +420,8 @@ StepRecord OverdampedImplicit::step(State& s, NeighborList& nl, Boundary* bounda
   const double tolerance = toleranceOfStep(settings_.tolerance, stepOverContactTime);
   const bool cg = settings_.kind == ImplicitSolverKind::ConjugateGradient;
   for (int round = 0; round < settings_.maxRounds; ++round) {
-    const bool residualKnown = round > 0 && cg;  // the last solve's, updated by the switches
+    // The last solve's residual, moved by the switches.
+    const bool residualKnown = round > 0 && cg && tolerance >= kCarriedResidualTolerance;
     applyContactStates(in, residualKnown);
     solveOnce(residualKnown ? nullptr : &guess, tolerance);
     iterations += stats_.iterations;

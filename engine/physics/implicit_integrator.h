@@ -62,7 +62,7 @@ class OverdampedImplicit final : public Integrator {
   // Coulomb state of a contact over the step: its tangential spring holds (Stick), or its
   // force sits at the cap mu f_N against a slip of sign +1 or -1 along t (Slide).
   enum class Coulomb : int8_t { Stick, SlidePositive, SlideNegative };
-  struct ContactRows {
+  struct Contact {
     double knDt, ktDt;          // 0 unless the contact touches at the end (and, for ktDt, sticks)
     double gn, gt;              // relative velocity of the known motions alone
     double fnLinear;            // k_n (R_i + R_j - r) at the start: < 0 for a gap
@@ -120,7 +120,7 @@ class OverdampedImplicit final : public Integrator {
   std::vector<int32_t> dof_;
   int32_t wallDof_ = -1;                            // the top wall's v_y; -1 when explicit
   std::vector<double> knownVx_, knownVy_, knownW_;  // V^known per particle
-  std::vector<ContactRows> contacts_;
+  std::vector<Contact> contacts_;
   std::vector<FreePair> freePairs_;
   std::vector<WallPair> wallPairs_;
   std::vector<FreePair> touchingFreePairs_;  // those in touch at the end: what K holds
