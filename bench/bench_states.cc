@@ -20,6 +20,10 @@ Scene benchScene(int64_t N, double mu, double aspect) {
   s.J = 0.01;
   s.Delta = 1e-3;
   s.strain = 1e3;  // never reached
+  // No start-up pre-shear: the benchmarks time the step that fills a run's steady window (the
+  // pre-shear's barostat takes another path through the step; at 2,000 steps a run never
+  // leaves it).
+  s.preshear_strain = 0;
   s.preparation = Preparation::Direct;
   s.initial_phi = 0.8;
   s.sample_every = 1.0;
