@@ -66,3 +66,8 @@ target_link_libraries(shearlab_run PUBLIC shearlab_io Threads::Threads)
 # on passing vectors by value does not apply.
 set_source_files_properties(physics/cg_kernels.cc PROPERTIES COMPILE_OPTIONS
   "-ffp-contract=off;-Wno-psabi")
+# GCC's SLP vectoriser packs the row loop's running sums and maxima into vector registers and
+# unpacks them on every disk: 362 against 311 million instructions for 1,000 steps of 4,000
+# disks without it (callgrind, docs/benchmarks.md).
+set_source_files_properties(physics/integrators.cc PROPERTIES COMPILE_OPTIONS
+  "-fno-tree-slp-vectorize")

@@ -7,6 +7,7 @@ add_executable(shearlab_tests
   test_contacts.cc
   test_determinism.cc
   test_energy.cc
+  test_explicit_step.cc
   test_engine_thread.cc
   test_faults.cc
   test_figures_command.cc
@@ -56,7 +57,7 @@ endif()
 # while they wait, so beside another test on a 2-core machine each barrier waits out a time
 # slice and a 1 s test took over 300 s (CI, 6ab0d95).
 set(SHEARLAB_TWO_THREAD_TESTS
-  "Determinism.ThreadCountDoesNotChangeTheResult:Determinism.RestoredSimulationContinuesBitIdentically:Cli.Sig*CheckpointsAndResumeIsBitIdentical")
+  "Determinism.ThreadCountDoesNotChangeTheResult:Determinism.RestoredSimulationContinuesBitIdentically:Cli.Sig*CheckpointsAndResumeIsBitIdentical:ExplicitStep.*")
 gtest_discover_tests(shearlab_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-${SHEARLAB_TWO_THREAD_TESTS}"
   PROPERTIES TIMEOUT 300)
 gtest_discover_tests(shearlab_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${SHEARLAB_TWO_THREAD_TESTS}"

@@ -19,12 +19,13 @@ targets=(--target shearlab shearlab_tests shearlab_regression_reference)
 asan_dir=${ASAN_DIR:-build-asan}
 tsan_dir=${TSAN_DIR:-build-tsan}
 
-# Threaded code: the force kernel and integrator on 2 threads, in-process and in the binary;
+# Threaded code: the force kernel and integrator on 2 threads (and the rows moved inside the
+# force pass on up to 5), in-process and in the binary;
 # the engine thread with its command queue and snapshots.
 # Not the regression references: they are GCC's numbers, and the start (wall strips settled
 # by 50,000 chaotic steps) carries clang's different rounding far beyond their tolerance; the
 # two-thread force pass is covered by Determinism.ThreadCount (1 vs 2 threads in one binary).
-TSAN_FILTER='ThreadTeam.*:Determinism.ThreadCountDoesNotChangeTheResult:Cli.SigintCheckpointsAndResumeIsBitIdentical:EngineThread.*:Replay.*'
+TSAN_FILTER='ThreadTeam.*:ExplicitStep.*:Determinism.ThreadCountDoesNotChangeTheResult:Cli.SigintCheckpointsAndResumeIsBitIdentical:EngineThread.*:Replay.*'
 
 run_asan() {
   echo "== AddressSanitizer + UndefinedBehaviorSanitizer"

@@ -29,6 +29,8 @@ class Boundary {
   virtual void advance(State& s, double dt) = 0;
   // Particle order changed (neighbour rebuild): refresh any index lists.
   virtual void reindex(const State& s) = 0;
+  // The grains imposeVelocities drives at (topVx, topVy), as of the last reindex.
+  virtual const std::vector<int32_t>& drivenGrains() const = 0;
 };
 
 class RoughWalls final : public Boundary {
@@ -39,6 +41,7 @@ class RoughWalls final : public Boundary {
   double externalPower(const State& s, const WallForces& f) const override;
   void advance(State& s, double dt) override;
   void reindex(const State& s) override;
+  const std::vector<int32_t>& drivenGrains() const override { return top_; }
   // The top wall's drag, wall_drag * eta0 c_d N_topwall.
   static double topWallDrag(double wallDragFactor, size_t topGrains);
   double pressure() const { return pressure_; }

@@ -145,7 +145,7 @@ void gatherRow(const Kernel& K, int32_t begin, int32_t end) {
 
 template <bool Friction>
 void computeT(State& s, NeighborList& nl, const ContactLaw& law, double dt, bool previousValid,
-              ContactPower& previous, int threads) {
+              ContactPower& previous, int threads, const RowReady* rowReady) {
   Particles& p = s.p;
   const size_t n = p.size();
   if (nl.carryX.size() != n) {  // e.g. restored from a checkpoint
@@ -179,19 +179,30 @@ void computeT(State& s, NeighborList& nl, const ContactLaw& law, double dt, bool
                  nl.periodicY ? s.walls.topVx : 0.0,
                  nl.periodicY ? s.walls.topVy : 0.0};
   const int rows = static_cast<int>(nl.rows());
-  std::vector<ContactPower> rowPower(rows);
+  // Reused from step to step. A local reference: a lambda would see each thread's own copy
+  // of the thread_local itself.
+  thread_local std::vector<ContactPower> reused;
+  std::vector<ContactPower>& rowPower = reused;
+  rowPower.assign(rows, ContactPower{});
   // Each thread takes a contiguous chunk of rows. A row's forces are complete once its own
   // pairs and those of the row below are done: gather it at once (while it is in cache) when
-  // the same thread did the row below, the chunk's first row after the barrier.
+  // the same thread did the row below, the chunk's first row after the barrier. A row's
+  // positions and velocities are read by its own pairs and the row below's only (a
+  // Lees-Edwards top row's pairs read row 0, the first of a chunk), so a gathered row is ready.
   auto rowFn = previousValid ? contactRow<Friction, true> : contactRow<Friction, false>;
   ThreadTeam::run(threads, [&](int t, int T) {
     const auto [first, last] = ThreadTeam::share(rows, t, T);
     for (int r = first; r < last; ++r) {
       rowFn(K, nl.rowStart[r], nl.rowStart[r + 1], rowPower[r]);
-      if (r > first) gatherRow<Friction>(K, nl.rowStart[r], nl.rowStart[r + 1]);
+      if (r == first) continue;
+      gatherRow<Friction>(K, nl.rowStart[r], nl.rowStart[r + 1]);
+      if (rowReady) (*rowReady)(r);
     }
     ThreadTeam::sync();
-    if (first < last) gatherRow<Friction>(K, nl.rowStart[first], nl.rowStart[first + 1]);
+    if (first < last) {
+      gatherRow<Friction>(K, nl.rowStart[first], nl.rowStart[first + 1]);
+      if (rowReady) (*rowReady)(first);
+    }
   });
   for (const auto& rp : rowPower) previous += rp;  // fixed order: thread-count independent
 }
@@ -199,11 +210,12 @@ void computeT(State& s, NeighborList& nl, const ContactLaw& law, double dt, bool
 }  // namespace
 
 void computeContactForces(State& s, NeighborList& nl, const ContactLaw& law, double dt,
-                          bool previousValid, ContactPower& previous, int threads) {
+                          bool previousValid, ContactPower& previous, int threads,
+                          const RowReady* rowReady) {
   if (law.friction())
-    computeT<true>(s, nl, law, dt, previousValid, previous, threads);
+    computeT<true>(s, nl, law, dt, previousValid, previous, threads, rowReady);
   else
-    computeT<false>(s, nl, law, dt, previousValid, previous, threads);
+    computeT<false>(s, nl, law, dt, previousValid, previous, threads, rowReady);
 }
 
 ContactPower storedContactPower(const State& s, const NeighborList& nl, const ContactLaw& law) {

@@ -3,6 +3,8 @@
 // order of docs/physics.md: the power u . f of the previous step's contact (with the velocities
 // of that step, still stored), xi += u_T dt, then the new overlap, cap and forces.
 #pragma once
+#include <functional>
+
 #include "engine/physics/neighbors.h"
 #include "engine/physics/state.h"
 
@@ -53,8 +55,15 @@ inline RelativeVelocity relativeVelocity(double dvx, double dvy, double nx, doub
 // If `previousValid`, the stored contacts are first advanced with the stored velocities and
 // their power is added to `previous`; otherwise tangential springs are not advanced (first
 // step after preparation or a change of law).
+//
+// rowReady(r), if given, runs once for each cell row r on the thread that finished it, as soon
+// as the row's forces are complete and no pair still to be computed reads its positions or
+// velocities: it may move the row's disks. A thread's rows after its first are ready while its
+// pass goes on (in cache, without a barrier); each thread's first row after the one barrier.
+using RowReady = std::function<void(int row)>;
 void computeContactForces(State& s, NeighborList& nl, const ContactLaw& law, double dt,
-                          bool previousValid, ContactPower& previous, int threads);
+                          bool previousValid, ContactPower& previous, int threads,
+                          const RowReady* rowReady = nullptr);
 
 // Power of the contacts as stored (the last step) with the current velocities: the same
 // numbers the next force pass will add to `previous`.

@@ -8,19 +8,53 @@
 
 namespace shearlab {
 
-// Returns the squared non-affine displacement since the list was built; affineShift is
-// gamma_dot times the time since the build.
+// The arrays a move touches, held in restrict pointers so that a row's loop keeps them in
+// registers instead of reloading them from the vectors after every store.
+class DiskMotion {
+ public:
+  // affineShift: gamma_dot times the time since the list was built.
+  DiskMotion(Particles& p, const NeighborList& nl, double affineShift, double flowOrigin)
+      : x_(p.x.data()),
+        y_(p.y.data()),
+        vx_(p.vx.data()),
+        vy_(p.vy.data()),
+        w_(p.w.data()),
+        theta_(p.theta.data()),
+        x0_(nl.x0.data()),
+        y0_(nl.y0.data()),
+        affineShift_(affineShift),
+        origin_(flowOrigin) {}
+  // Stores i's velocities, moves it over dt, and returns its squared non-affine displacement
+  // since the list was built.
+  double move(size_t i, double vx, double vy, double w, double dt) const {
+    vx_[i] = vx;
+    vy_[i] = vy;
+    w_[i] = w;
+    const double x = x_[i] + vx * dt, y = y_[i] + vy * dt;
+    x_[i] = x;
+    y_[i] = y;
+    theta_[i] += w * dt;
+    const double dx = x - x0_[i] - affineShift_ * (y0_[i] - origin_);
+    const double dy = y - y0_[i];
+    return dx * dx + dy * dy;
+  }
+
+ private:
+  double* __restrict x_;
+  double* __restrict y_;
+  double* __restrict vx_;
+  double* __restrict vy_;
+  double* __restrict w_;
+  double* __restrict theta_;
+  const double* __restrict x0_;
+  const double* __restrict y0_;
+  double affineShift_, origin_;
+};
+
+// One disk's move (DiskMotion::move).
 inline double moveDisk(Particles& p, size_t i, double vx, double vy, double w, double dt,
                        const NeighborList& nl, double affineShift, double flowOrigin) {
-  p.vx[i] = vx;
-  p.vy[i] = vy;
-  p.w[i] = w;
-  p.x[i] += vx * dt;
-  p.y[i] += vy * dt;
-  p.theta[i] += w * dt;
-  const double dx = p.x[i] - nl.x0[i] - affineShift * (nl.y0[i] - flowOrigin);
-  const double dy = p.y[i] - nl.y0[i];
-  return dx * dx + dy * dy;
+  return DiskMotion(p, nl, affineShift, flowOrigin).move(i, vx, vy, w, dt);
 }
 
 }  // namespace shearlab

@@ -30,12 +30,14 @@ class LeesEdwards final : public Boundary {
   double externalPower(const State& s, const WallForces& f) const override;
   void advance(State& s, double dt) override;
   void reindex(const State& s) override;  // collects the seam pairs
+  const std::vector<int32_t>& drivenGrains() const override { return noGrains_; }  // no walls
 
  private:
   double pressure_;
   const NeighborList* list_;
   const ContactLaw* law_;
-  std::vector<int32_t> seam_;     // pair indices with imageY != 0
+  std::vector<int32_t> seam_;  // pair indices with imageY != 0
+  std::vector<int32_t> noGrains_;
   double seamX_ = 0, seamY_ = 0;  // force across the seam this step (on the images)
 };
 

@@ -1,0 +1,113 @@
+// The explicit step moves each cell row inside the force pass, as soon as no pair still to be
+// computed reads the row (engine/physics/contacts.h). A row moved too early would change the
+// forces of the pairs that read it after, so these tests compare the stored forces with a
+// force pass over the unmoved packing, and the one-pass step with the two-pass one.
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "engine/physics/boundaries.h"
+#include "engine/physics/integrators.h"
+#include "test_support.h"
+
+namespace shearlab {
+namespace {
+
+// A frictional packing a little into its shear: contacts in touch, sliding and rolling.
+const Simulation& shearedPacking() {
+  static const Simulation* sim = [] {
+    auto* s = new Simulation(testing::quickScene(600, 0.5, 0.05, 1.0));
+    s->finishPreparation();
+    while (s->inPreshear()) s->step();
+    for (int k = 0; k < 200; ++k) s->step();
+    return s;
+  }();
+  return *sim;
+}
+
+StepInputs shearInputs(const Simulation& sim, int threads) {
+  StepInputs in;
+  in.dt = sim.scene().dt();
+  in.gammaDot = sim.scene().gammaDot();
+  in.law = sim.contactLaw();
+  in.previousValid = true;
+  in.threads = threads;
+  return in;
+}
+
+bool sameBits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+struct Stepped {
+  State s;
+  NeighborList nl;
+  StepRecord rec;
+};
+
+Stepped stepOnce(const Simulation& sim, const StepInputs& in) {
+  Stepped out{sim.state(), sim.neighbors(), {}};
+  RoughWalls walls(kPressure);
+  walls.reindex(out.s);
+  out.rec = OverdampedExplicit().step(out.s, out.nl, &walls, in);
+  return out;
+}
+
+TEST(ExplicitStep, RowsMovedDuringTheForcePassSeeTheUnmovedPacking) {
+  const Simulation& sim = shearedPacking();
+  ASSERT_GT(sim.neighbors().rows(), 6u) << "too few rows to split among threads";
+  State ref = sim.state();
+  NeighborList refList = sim.neighbors();
+  ContactPower ignored;
+  computeContactForces(ref, refList, sim.contactLaw(), sim.scene().dt(), true, ignored, 1);
+  const Particles& before = sim.state().p;
+  for (int threads : {1, 2, 3, 5}) {
+    SCOPED_TRACE(threads);
+    const StepInputs in = shearInputs(sim, threads);
+    const Stepped b = stepOnce(sim, in);
+    EXPECT_TRUE(sameBits(b.s.p.fx, ref.p.fx));
+    EXPECT_TRUE(sameBits(b.s.p.fy, ref.p.fy));
+    EXPECT_TRUE(sameBits(b.s.p.tq, ref.p.tq));
+    size_t moved = 0;
+    for (size_t i = 0; i < before.size(); ++i) {
+      if (!before.isFree(i)) continue;
+      // V = V^a + F / (eta0 c_d), from the forces of the unmoved packing.
+      const double vx = in.gammaDot * (before.y[i] - sim.state().walls.yBottom) +
+                        ref.p.fx[i] / translationalDrag();
+      const double vy = ref.p.fy[i] / translationalDrag();
+      EXPECT_NEAR(b.s.p.x[i], before.x[i] + vx * in.dt, 1e-12) << "disk " << i;
+      EXPECT_NEAR(b.s.p.y[i], before.y[i] + vy * in.dt, 1e-12) << "disk " << i;
+      moved += b.s.p.x[i] != before.x[i];
+    }
+    EXPECT_GT(moved, before.size() / 2);
+  }
+}
+
+// A gravity field of zero changes no force, but it makes the step sum the forces before it
+// moves any row (sedimentation adds to them): the two orders must give the same bits.
+TEST(ExplicitStep, MovingRowsInTheForcePassGivesTheBitsOfASeparatePass) {
+  const Simulation& sim = shearedPacking();
+  const Sedimentation noField{};
+  for (int threads : {1, 2, 3}) {
+    for (double cap : {0.0, 1e-6}) {
+      SCOPED_TRACE(::testing::Message() << threads << " threads, cap " << cap);
+      StepInputs in = shearInputs(sim, threads);
+      in.maxDisplacement = cap;
+      const Stepped fused = stepOnce(sim, in);
+      in.sedimentation = &noField;
+      const Stepped separate = stepOnce(sim, in);
+      for (auto member : {&Particles::x, &Particles::y, &Particles::vx, &Particles::vy,
+                          &Particles::w, &Particles::theta, &Particles::fx, &Particles::fy})
+        EXPECT_TRUE(sameBits(fused.s.p.*member, separate.s.p.*member));
+      EXPECT_EQ(fused.rec.D_visc, separate.rec.D_visc);
+      EXPECT_EQ(fused.rec.P_ext, separate.rec.P_ext);
+      EXPECT_EQ(fused.rec.maxDisp2, separate.rec.maxDisp2);
+      EXPECT_EQ(fused.rec.maxSpeed, separate.rec.maxSpeed);
+      EXPECT_EQ(fused.s.walls.yTop, separate.s.walls.yTop);
+      EXPECT_NE(fused.rec.P_ext, 0.0);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace shearlab
