@@ -109,5 +109,27 @@ TEST(ExplicitStep, MovingRowsInTheForcePassGivesTheBitsOfASeparatePass) {
   }
 }
 
+// The top wall's grains are moved from the boundary's list: one not refreshed after the
+// particles were re-sorted must stop the step, not move other grains at the wall's speed.
+TEST(ExplicitStep, AWallListOlderThanTheParticleOrderIsRefused) {
+  const Simulation& sim = shearedPacking();
+  State s = sim.state();
+  NeighborList nl = sim.neighbors();
+  RoughWalls walls(kPressure);
+  walls.reindex(s);
+  // Re-sort the particles (a rebuild on shuffled positions) without telling the walls.
+  std::vector<int32_t> reversed(s.p.size());
+  for (size_t k = 0; k < reversed.size(); ++k)
+    reversed[k] = static_cast<int32_t>(reversed.size() - 1 - k);
+  s.p.permute(reversed);
+  nl.rebuild(s, sim.scene().skin, true);
+  try {
+    OverdampedExplicit().step(s, nl, &walls, shearInputs(sim, 1));
+    FAIL() << "a stale wall list was used";
+  } catch (const std::logic_error& e) {
+    EXPECT_NE(std::string(e.what()).find("stale"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace shearlab

@@ -191,7 +191,7 @@ void computeT(State& s, NeighborList& nl, const ContactLaw& law, double dt, bool
   // Lees-Edwards top row's pairs read row 0, the first of a chunk), so a gathered row is ready.
   auto rowFn = previousValid ? contactRow<Friction, true> : contactRow<Friction, false>;
   ThreadTeam::run(threads, [&](int t, int T) {
-    const auto [first, last] = ThreadTeam::share(rows, t, T);
+    const auto [first, last] = rowShare(rows, t, T);
     for (int r = first; r < last; ++r) {
       rowFn(K, nl.rowStart[r], nl.rowStart[r + 1], rowPower[r]);
       if (r == first) continue;

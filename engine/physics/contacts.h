@@ -7,6 +7,7 @@
 
 #include "engine/physics/neighbors.h"
 #include "engine/physics/state.h"
+#include "engine/physics/thread_team.h"
 
 namespace shearlab {
 
@@ -61,6 +62,13 @@ inline RelativeVelocity relativeVelocity(double dvx, double dvy, double nx, doub
 // velocities: it may move the row's disks. A thread's rows after its first are ready while its
 // pass goes on (in cache, without a barrier); each thread's first row after the one barrier.
 using RowReady = std::function<void(int row)>;
+
+// The cell rows member t of a team of T takes in the force pass (and in the integrator, so
+// that each row stays in one core's cache): contiguous shares, the calling thread (t = 0)
+// taking the top one, whose wall grains it moves and sums between the threaded regions.
+inline ThreadTeam::Share rowShare(int rows, int t, int T) {
+  return ThreadTeam::share(rows, T - 1 - t, T);
+}
 void computeContactForces(State& s, NeighborList& nl, const ContactLaw& law, double dt,
                           bool previousValid, ContactPower& previous, int threads,
                           const RowReady* rowReady = nullptr);

@@ -132,7 +132,7 @@ void stepInTwoPasses(State& s, NeighborList& nl, Boundary* boundary, const StepI
   const double sinceBuild = s.time + in.dt - nl.time0;
   const double cap = in.maxDisplacement;
   ThreadTeam::run(in.threads, [&](int t, int T) {  // each row's result is its own: any split
-    const auto [first, last] = ThreadTeam::share(rows, t, T);
+    const auto [first, last] = rowShare(rows, t, T);
     for (int r = first; r < last; ++r)
       integrateRow<Friction, Capped, Movers::All>(s, nl, flow, in.dt, cap, sinceBuild,
                                                   nl.rowStart[r], nl.rowStart[r + 1], row[r]);
