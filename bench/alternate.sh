@@ -6,8 +6,9 @@
 #   bash bench/alternate.sh FILTER ROUNDS BASELINE_BENCH OTHER_BENCH...
 # e.g. bash bench/alternate.sh 'BM_ShearStep/N:4000/threads:./friction:1' 4 \
 #        old/build/bench/shearlab_bench build/bench/shearlab_bench
-# SHEARLAB_BENCH_CACHE (default /tmp/bcache) keeps the prepared states, so that every binary
-# steps the very same configuration; MIN_TIME (default 0.5) is each benchmark's minimum time.
+# SHEARLAB_BENCH_CACHE keeps the prepared states, so that every binary steps the very same
+# configuration (by default a fresh folder, removed at the end: an old one may hold states of
+# another protocol); MIN_TIME (default 0.5) is each benchmark's minimum time.
 set -euo pipefail
 if [ $# -lt 4 ]; then
   echo "usage: bash bench/alternate.sh FILTER ROUNDS BASELINE_BENCH OTHER_BENCH..." >&2
@@ -16,14 +17,26 @@ fi
 filter=$1
 rounds=$2
 shift 2
-export SHEARLAB_BENCH_CACHE=${SHEARLAB_BENCH_CACHE:-/tmp/bcache}
-mkdir -p "$SHEARLAB_BENCH_CACHE"
 times=$(mktemp)
-trap 'rm -f "$times"' EXIT
+output=$(mktemp)
+errors=$(mktemp)
+cleanup="rm -f '$times' '$output' '$errors'"
+if [ -z "${SHEARLAB_BENCH_CACHE:-}" ]; then
+  SHEARLAB_BENCH_CACHE=$(mktemp -d)
+  cleanup="$cleanup; rm -rf '$SHEARLAB_BENCH_CACHE'"
+fi
+export SHEARLAB_BENCH_CACHE
+mkdir -p "$SHEARLAB_BENCH_CACHE"
+trap "$cleanup" EXIT
 for ((r = 1; r <= rounds; ++r)); do
   for bin in "$@"; do
-    "$bin" --benchmark_filter="$filter" --benchmark_min_time="${MIN_TIME:-0.5}" 2> /dev/null |
-      awk -v bin="$bin" '/^BM_/ {print bin, $1, $2, $3}' >> "$times"
+    if ! "$bin" --benchmark_filter="$filter" --benchmark_min_time="${MIN_TIME:-0.5}" \
+      > "$output" 2> "$errors"; then
+      echo "alternate.sh: $bin failed:" >&2
+      cat "$errors" >&2
+      exit 1
+    fi
+    awk -v bin="$bin" '/^BM_/ {print bin, $1, $2, $3}' "$output" >> "$times"
   done
 done
 python3 - "$times" "$@" << 'EOF'
@@ -35,6 +48,10 @@ for line in open(times):
     rows[(name, binary)].append(float(value))
     units[name] = unit
 for name in sorted({n for n, _ in rows}):
+    missing = [b for b in bins if not rows[(name, b)]]
+    if missing:
+        print(f"{name}: not run by {', '.join(missing)}")
+        continue
     base = statistics.median(rows[(name, bins[0])])
     print(name)
     for b in bins:

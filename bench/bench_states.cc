@@ -38,9 +38,10 @@ std::unique_ptr<Simulation> shearedState(int64_t N, double mu, int threads, doub
   // SHEARLAB_BENCH_CACHE=DIR keeps prepared states on disk (e.g. to skip preparation when
   // counting instructions under valgrind).
   const char* dir = std::getenv("SHEARLAB_BENCH_CACHE");
+  // "_shear": states without the pre-shear (c66369e); earlier files were in it.
   const std::string file = dir ? std::string(dir) + "/state_" + std::to_string(N) + "_" +
                                      std::to_string(static_cast<int>(mu * 100)) + "_" +
-                                     std::to_string(static_cast<int>(aspect * 1000)) + ".bin"
+                                     std::to_string(static_cast<int>(aspect * 1000)) + "_shear.bin"
                                : "";
   if (saved.empty() && dir) {
     std::ifstream f(file, std::ios::binary);

@@ -57,7 +57,7 @@ endif()
 # while they wait, so beside another test on a 2-core machine each barrier waits out a time
 # slice and a 1 s test took over 300 s (CI, 6ab0d95).
 set(SHEARLAB_TWO_THREAD_TESTS
-  "Determinism.ThreadCountDoesNotChangeTheResult:Determinism.RestoredSimulationContinuesBitIdentically:Cli.Sig*CheckpointsAndResumeIsBitIdentical:ExplicitStep.*")
+  "Determinism.ThreadCountDoesNotChangeTheResult:Determinism.RestoredSimulationContinuesBitIdentically:Cli.Sig*CheckpointsAndResumeIsBitIdentical:ExplicitStep.*:*/ExplicitStepIn.*")
 gtest_discover_tests(shearlab_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-${SHEARLAB_TWO_THREAD_TESTS}"
   PROPERTIES TIMEOUT 300)
 gtest_discover_tests(shearlab_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${SHEARLAB_TWO_THREAD_TESTS}"

@@ -5,26 +5,37 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <string>
 
 #include "engine/physics/boundaries.h"
 #include "engine/physics/integrators.h"
+#include "engine/physics/lees_edwards.h"
 #include "test_support.h"
 
 namespace shearlab {
 namespace {
 
-// A frictional packing a little into its shear: contacts in touch, sliding and rolling.
-const Simulation& shearedPacking() {
-  static const Simulation* sim = [] {
-    auto* s = new Simulation(testing::quickScene(600, 0.5, 0.05, 1.0));
+// Frictional packings a little into their shear: contacts in touch, sliding and rolling;
+// between rough walls, or in a Lees-Edwards box (whose top row's pairs read row 0).
+const Simulation& packing(BoundaryKind boundary) {
+  auto make = [](BoundaryKind b) {
+    Scene sc = testing::quickScene(600, 0.5, 0.05, 1.0);
+    sc.boundary = b;
+    auto* s = new Simulation(sc);
     s->finishPreparation();
     while (s->inPreshear()) s->step();
     for (int k = 0; k < 200; ++k) s->step();
     return s;
-  }();
-  return *sim;
+  };
+  static const Simulation* walls = make(BoundaryKind::Walls);
+  static const Simulation* bulk = make(BoundaryKind::LeesEdwards);
+  return boundary == BoundaryKind::Walls ? *walls : *bulk;
+}
+const Simulation& shearedPacking() {
+  return packing(BoundaryKind::Walls);
 }
 
+// The shear step's inputs without the barostat, so that the step moves its rows in the pass.
 StepInputs shearInputs(const Simulation& sim, int threads) {
   StepInputs in;
   in.dt = sim.scene().dt();
@@ -47,21 +58,35 @@ struct Stepped {
 
 Stepped stepOnce(const Simulation& sim, const StepInputs& in) {
   Stepped out{sim.state(), sim.neighbors(), {}};
+  const ContactLaw law = sim.contactLaw();
   RoughWalls walls(kPressure);
-  walls.reindex(out.s);
-  out.rec = OverdampedExplicit().step(out.s, out.nl, &walls, in);
+  LeesEdwards box(kPressure, &out.nl, &law);
+  Boundary& boundary = sim.scene().boundary == BoundaryKind::Walls ? static_cast<Boundary&>(walls)
+                                                                   : static_cast<Boundary&>(box);
+  boundary.reindex(out.s);
+  out.rec = OverdampedExplicit().step(out.s, out.nl, &boundary, in);
   return out;
 }
 
-TEST(ExplicitStep, RowsMovedDuringTheForcePassSeeTheUnmovedPacking) {
-  const Simulation& sim = shearedPacking();
-  ASSERT_GT(sim.neighbors().rows(), 6u) << "too few rows to split among threads";
+class ExplicitStepIn : public ::testing::TestWithParam<BoundaryKind> {};
+
+TEST_P(ExplicitStepIn, RowsMovedDuringTheForcePassSeeTheUnmovedPacking) {
+  const Simulation& sim = packing(GetParam());
+  const size_t rows = sim.neighbors().rows();
+  ASSERT_GT(rows, 6u) << "too few rows to split among threads";
+  if (GetParam() == BoundaryKind::LeesEdwards) {  // the seam must be in use
+    size_t seam = 0;
+    for (const PairState& pk : sim.neighbors().pairs) seam += pk.imageY != 0 && pk.fn > 0;
+    ASSERT_GT(seam, 0u);
+  }
   State ref = sim.state();
   NeighborList refList = sim.neighbors();
   ContactPower ignored;
   computeContactForces(ref, refList, sim.contactLaw(), sim.scene().dt(), true, ignored, 1);
   const Particles& before = sim.state().p;
-  for (int threads : {1, 2, 3, 5}) {
+  const Stepped one = stepOnce(sim, shearInputs(sim, 1));
+  // More threads than cores, and more than rows: members with one row or none.
+  for (int threads : {1, 2, 3, 5, static_cast<int>(rows) + 2}) {
     SCOPED_TRACE(threads);
     const StepInputs in = shearInputs(sim, threads);
     const Stepped b = stepOnce(sim, in);
@@ -80,8 +105,22 @@ TEST(ExplicitStep, RowsMovedDuringTheForcePassSeeTheUnmovedPacking) {
       moved += b.s.p.x[i] != before.x[i];
     }
     EXPECT_GT(moved, before.size() / 2);
+    // And the same bits as on one thread.
+    for (auto member : {&Particles::x, &Particles::y, &Particles::vx, &Particles::vy, &Particles::w,
+                        &Particles::theta})
+      EXPECT_TRUE(sameBits(b.s.p.*member, one.s.p.*member));
+    EXPECT_EQ(b.rec.D_visc, one.rec.D_visc);
+    EXPECT_EQ(b.rec.P_ext, one.rec.P_ext);
+    EXPECT_EQ(b.rec.previousContacts.total(), one.rec.previousContacts.total());
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Boundaries, ExplicitStepIn,
+                         ::testing::Values(BoundaryKind::Walls, BoundaryKind::LeesEdwards),
+                         [](const auto& info) {
+                           return info.param == BoundaryKind::Walls ? std::string("RoughWalls")
+                                                                    : std::string("LeesEdwards");
+                         });
 
 // A gravity field of zero changes no force, but it makes the step sum the forces before it
 // moves any row (sedimentation adds to them): the two orders must give the same bits.
@@ -96,14 +135,18 @@ TEST(ExplicitStep, MovingRowsInTheForcePassGivesTheBitsOfASeparatePass) {
       const Stepped fused = stepOnce(sim, in);
       in.sedimentation = &noField;
       const Stepped separate = stepOnce(sim, in);
-      for (auto member : {&Particles::x, &Particles::y, &Particles::vx, &Particles::vy,
-                          &Particles::w, &Particles::theta, &Particles::fx, &Particles::fy})
+      for (auto member :
+           {&Particles::x, &Particles::y, &Particles::vx, &Particles::vy, &Particles::w,
+            &Particles::theta, &Particles::fx, &Particles::fy, &Particles::tq})
         EXPECT_TRUE(sameBits(fused.s.p.*member, separate.s.p.*member));
       EXPECT_EQ(fused.rec.D_visc, separate.rec.D_visc);
       EXPECT_EQ(fused.rec.P_ext, separate.rec.P_ext);
       EXPECT_EQ(fused.rec.maxDisp2, separate.rec.maxDisp2);
       EXPECT_EQ(fused.rec.maxSpeed, separate.rec.maxSpeed);
       EXPECT_EQ(fused.s.walls.yTop, separate.s.walls.yTop);
+      EXPECT_EQ(fused.rec.walls.topY, separate.rec.walls.topY);
+      EXPECT_EQ(fused.rec.walls.bottomX, separate.rec.walls.bottomX);
+      EXPECT_EQ(fused.rec.previousContacts.total(), separate.rec.previousContacts.total());
       EXPECT_NE(fused.rec.P_ext, 0.0);
     }
   }

@@ -61,11 +61,15 @@ inline RelativeVelocity relativeVelocity(double dvx, double dvy, double nx, doub
 // as the row's forces are complete and no pair still to be computed reads its positions or
 // velocities: it may move the row's disks. A thread's rows after its first are ready while its
 // pass goes on (in cache, without a barrier); each thread's first row after the one barrier.
+// It runs inside the threaded region, so it may touch row r's disks only, must not start
+// another force pass on its thread (the pass's per-row sums are reused per thread), and must
+// not throw (a throwing member ends the process, thread_team.h).
 using RowReady = std::function<void(int row)>;
 
 // The cell rows member t of a team of T takes in the force pass (and in the integrator, so
 // that each row stays in one core's cache): contiguous shares, the calling thread (t = 0)
-// taking the top one, whose wall grains it moves and sums between the threaded regions.
+// taking the top one. The explicit step's calling thread moves the top wall's grains after
+// the region; they are then in its own cache.
 inline ThreadTeam::Share rowShare(int rows, int t, int T) {
   return ThreadTeam::share(rows, T - 1 - t, T);
 }

@@ -24,6 +24,7 @@ class DiskMotion {
         y0_(nl.y0.data()),
         affineShift_(affineShift),
         origin_(flowOrigin) {}
+  double y(size_t i) const { return y_[i]; }  // read y only through here while moving
   // Stores i's velocities, moves it over dt, and returns its squared non-affine displacement
   // since the list was built.
   double move(size_t i, double vx, double vy, double w, double dt) const {

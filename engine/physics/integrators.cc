@@ -48,7 +48,6 @@ void integrateRow(State& s, const NeighborList& nl, const AffineFlow& flow, doub
                   double sinceBuild, int32_t begin, int32_t end, RowResult& out) {
   Particles& p = s.p;
   const uint8_t* __restrict kinds = p.kind.data();
-  const double* __restrict y = p.y.data();
   const double* __restrict R = p.R.data();
   const double* __restrict fx = p.fx.data();
   const double* __restrict fy = p.fy.data();
@@ -65,14 +64,15 @@ void integrateRow(State& s, const NeighborList& nl, const AffineFlow& flow, doub
     const uint8_t kind = kinds[i];
     double vx, vy, w;
     if (kind == static_cast<uint8_t>(Kind::Free)) {
-      const double vax = f.vx(y[i]);
+      const double yi = motion.y(i);  // through the mover: it writes y after
+      const double vax = f.vx(yi);
       double ux = fx[i] * invDrag, uy = fy[i] * invDrag;  // non-affine velocity
       if (Capped) {
         const double u = std::sqrt(ux * ux + uy * uy) * dt;
         if (u > cap) ux *= cap / u, uy *= cap / u;
       }
       vx = vax + ux;
-      vy = f.vy(y[i]) + uy;
+      vy = f.vy(yi) + uy;
       maxU2 = std::max(maxU2, ux * ux + uy * uy);
       const double Ri = R[i];
       if (Friction) {
@@ -147,39 +147,43 @@ void stepInTwoPasses(State& s, NeighborList& nl, Boundary* boundary, const StepI
 template <bool Friction, bool Capped>
 void stepInOnePass(State& s, NeighborList& nl, Boundary& boundary, const StepInputs& in,
                    StepRecord& rec) {
+  // A list from before the particles were last re-sorted would move other grains at the
+  // wall's speed: refuse it before anything moves.
+  const std::vector<int32_t>& driven = boundary.drivenGrains();
+  for (int32_t i : driven)
+    if (i < 0 || static_cast<size_t>(i) >= s.p.size() ||
+        s.p.kind[i] != static_cast<uint8_t>(Kind::TopWall))
+      throw std::logic_error("the boundary's grain list is stale: grain " + std::to_string(i) +
+                             " is not the top wall's (reindex after every neighbour rebuild)");
   const AffineFlow flow{in.gammaDot, boundary.affineOrigin(s)};
   const int rows = static_cast<int>(nl.rows());
   std::vector<RowResult>& row = rowResults(rows);
   const double sinceBuild = s.time + in.dt - nl.time0;
   const double cap = in.maxDisplacement;
-  const RowReady move = [&](int r) {
+  const RowReady moveRow = [&](int r) {
     integrateRow<Friction, Capped, Movers::AllButTopWall>(
         s, nl, flow, in.dt, cap, sinceBuild, nl.rowStart[r], nl.rowStart[r + 1], row[r]);
   };
   computeContactForces(s, nl, in.law, laggedDt(in), in.previousValid, rec.previousContacts,
-                       in.threads, &move);
+                       in.threads, &moveRow);
   applyBoundary(s, &boundary, in, rec);
+  // Listed grains are all the wall's; as many as the rows left means they are all of them.
   const size_t left = static_cast<size_t>(sumRows(row, rec));
-  const std::vector<int32_t>& driven = boundary.drivenGrains();
   if (driven.size() != left)
-    throw std::logic_error(
-        "the boundary's grain list is stale: reindex it after every neighbour "
-        "rebuild (" +
-        std::to_string(driven.size()) + " listed, " + std::to_string(left) + " top-wall grains)");
+    throw std::logic_error("the boundary's grain list is stale: " + std::to_string(driven.size()) +
+                           " listed, " + std::to_string(left) +
+                           " top-wall grains (reindex after every neighbour rebuild)");
   const DiskMotion motion(s.p, nl, flow.gammaDot * sinceBuild, flow.origin);
-  for (int32_t i : driven) {
-    if (s.p.kind[i] != static_cast<uint8_t>(Kind::TopWall))
-      throw std::logic_error("the boundary's grain list is stale: grain " + std::to_string(i) +
-                             " is not the top wall's");
+  for (int32_t i : driven)
     rec.maxDisp2 = std::max(rec.maxDisp2, motion.move(i, s.walls.topVx, s.walls.topVy, 0.0, in.dt));
-  }
 }
 
 template <bool Friction, bool Capped>
 void stepT(State& s, NeighborList& nl, Boundary* boundary, const StepInputs& in, StepRecord& rec) {
-  // Without a boundary, or where the boundary's sums change the flow or the forces, the rows
-  // wait for them.
-  if (!boundary || in.sedimentation || in.affineDilation)
+  // Where the boundary's sums change the flow or the forces (the pre-shear barostat,
+  // sedimentation), the rows wait for them. So they do without a boundary, which has no list
+  // of the top wall's grains, and before the list has rows at all.
+  if (!boundary || nl.rows() == 0 || in.sedimentation || in.affineDilation)
     stepInTwoPasses<Friction, Capped>(s, nl, boundary, in, rec);
   else
     stepInOnePass<Friction, Capped>(s, nl, *boundary, in, rec);
