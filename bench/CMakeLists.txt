@@ -1,6 +1,6 @@
 # Google Benchmark kernels. Run: ./build/bench/shearlab_bench (see docs/benchmarks.md).
 add_executable(shearlab_bench engine_throughput.cc boundary_module.cc rigidity.cc steady_state.cc
-                              bench_states.cc)
+                              bench_states.cc core_latency.cc)
 target_link_libraries(shearlab_bench PRIVATE shearlab_engine benchmark::benchmark)
 
 add_executable(shearlab_instructions instruction_count.cc bench_states.cc)
