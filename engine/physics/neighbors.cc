@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/physics/array_slack.h"
 #include "engine/physics/lees_edwards_images.h"
 
 namespace shearlab {
@@ -75,6 +76,8 @@ void NeighborList::rebuild(State& s, double skinWidth, bool friction) {
   for (int r = 0; r <= nyC; ++r) rowStart[r] = cellStart_[r * nxC];
 
   // Pairs: same row (j > i) and the row above, in the neighbouring columns.
+  reserveWithSlack(start, n + 1);
+  reserveWithSlack(split, n);
   start.assign(n + 1, 0);
   split.assign(n, 0);
   pairs.clear();
@@ -123,10 +126,12 @@ void NeighborList::rebuild(State& s, double skinWidth, bool friction) {
   start[n] = static_cast<int32_t>(pairs.size());
   for (size_t i = 0; i < n; ++i)
     if (split[i] < 0) split[i] = start[i + 1];  // top row: no row above
+  for (auto* a : {&carryX, &carryY, &carryT, &x0, &y0}) reserveWithSlack(*a, n);
   carryX.assign(n, 0.0);
   carryY.assign(n, 0.0);
   carryT.assign(n, 0.0);
 
+  reserveWithSlack(xi, pairs.size());
   xi.assign(friction ? pairs.size() : 0, 0.0);
   restoreCarried(friction);
 

@@ -2,10 +2,13 @@
 
 #include <algorithm>
 
+#include "engine/physics/array_slack.h"
+
 namespace shearlab {
 namespace {
 template <typename T>
 void permuteArray(std::vector<T>& a, const std::vector<int32_t>& order, std::vector<T>& scratch) {
+  reserveWithSlack(scratch, order.size());
   scratch.resize(order.size());
   for (size_t k = 0; k < order.size(); ++k) scratch[k] = a[order[k]];
   a.swap(scratch);
@@ -13,7 +16,12 @@ void permuteArray(std::vector<T>& a, const std::vector<int32_t>& order, std::vec
 }  // namespace
 
 void Particles::resize(size_t n) {
-  for (auto* a : {&x, &y, &R, &vx, &vy, &w, &theta, &fx, &fy, &tq}) a->resize(n, 0.0);
+  for (auto* a : {&x, &y, &R, &vx, &vy, &w, &theta, &fx, &fy, &tq}) {
+    reserveWithSlack(*a, n);
+    a->resize(n, 0.0);
+  }
+  reserveWithSlack(kind, n);
+  reserveWithSlack(id, n);
   kind.resize(n, 0);
   id.resize(n, 0);
 }
