@@ -3,16 +3,22 @@
 // between the cores (the rows where the two chunks meet, the wall and row sums), so this
 // round trip decides how far two threads fall short of twice one. On a virtual machine the
 // two vCPUs may share a cache or not, and the host may change which between runs: run this
-// beside BM_ShearStep to know which placement a figure had (docs/benchmarks.md).
+// beside BM_ShearStep to know which placement a figure had (docs/benchmarks.md). A figure of
+// microseconds or more means both threads ran on one vCPU, by turns: not a latency.
 #include <benchmark/benchmark.h>
 
 #include <atomic>
+#include <cstdint>
 #include <thread>
 
 namespace {
 
 void BM_CoreToCoreRoundTrip(benchmark::State& state) {
-  alignas(64) std::atomic<int64_t> ball{0};
+  struct alignas(64) Line {  // the ball alone on its cache line
+    std::atomic<int64_t> value{0};
+  };
+  Line line;
+  std::atomic<int64_t>& ball = line.value;
   std::atomic<bool> stop{false};
   std::thread partner([&] {  // returns each odd value as the next even one
     for (int64_t seen = 1; !stop.load(std::memory_order_relaxed); seen += 2) {

@@ -1,10 +1,12 @@
 // The cell list finds exactly the pairs a brute-force search finds, in random periodic
-// configurations, and contact state survives rebuilds (with the particle reordering).
+// configurations, and contact state survives rebuilds (with the particle reordering); a rebuild
+// leaves slack after the arrays the step streams through, and growing the disks stays cheap.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <set>
 
+#include "engine/physics/array_slack.h"
 #include "engine/physics/neighbors.h"
 #include "engine/physics/rng.h"
 #include "pair_sets.h"
@@ -49,6 +51,35 @@ TEST(NeighborList, EqualsBruteForceOnRandomPeriodicConfigurations) {
     EXPECT_EQ(got.size(), nl.pairCount()) << "a pair is listed twice";
     EXPECT_EQ(got, bruteIdPairs(s, c.skin)) << "n=" << c.n << " Lx=" << c.Lx;
   }
+}
+
+// The slack keeps one array's end a page away from the next allocation (array_slack.h).
+TEST(NeighborList, ARebuildLeavesAPageAfterEachStreamedArray) {
+  State s = randomState(700, 18, 30, 5, 0.4, 0.6);
+  NeighborList nl;
+  nl.rebuild(s, 0.3, true);
+  auto roomAfter = [](const auto& a) { return (a.capacity() - a.size()) * sizeof(a[0]); };
+  const Particles& p = s.p;
+  const NeighborList& l = nl;
+  for (const std::vector<double>* a : {&p.x, &p.y, &p.R, &p.vx, &p.vy, &p.w, &p.fx, &p.fy, &p.tq,
+                                       &l.carryX, &l.carryY, &l.carryT, &l.x0, &l.y0, &l.xi})
+    EXPECT_GE(roomAfter(*a), kArraySlackBytes);
+  EXPECT_GE(roomAfter(p.kind), kArraySlackBytes);
+  EXPECT_GE(roomAfter(l.start), kArraySlackBytes);
+  EXPECT_GE(roomAfter(l.split), kArraySlackBytes);
+}
+
+// Preparation adds disks one at a time: the arrays must grow geometrically, not be copied
+// whole at every disk (an exact reserve per resize did that).
+TEST(Particles, GrowingOneDiskAtATimeReallocatesRarely) {
+  Particles p;
+  int moves = 0;
+  const double* last = nullptr;
+  for (size_t n = 1; n <= 20000; ++n) {
+    p.resize(n);
+    if (p.x.data() != last) ++moves, last = p.x.data();
+  }
+  EXPECT_LT(moves, 40);  // geometric growth: ~log2(20000) = 15
 }
 
 TEST(NeighborList, PairsPointForwardAndStayInsideTheirStrip) {

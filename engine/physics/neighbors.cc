@@ -131,7 +131,7 @@ void NeighborList::rebuild(State& s, double skinWidth, bool friction) {
   carryY.assign(n, 0.0);
   carryT.assign(n, 0.0);
 
-  reserveWithSlack(xi, pairs.size());
+  if (friction) reserveWithSlack(xi, pairs.size());
   xi.assign(friction ? pairs.size() : 0, 0.0);
   restoreCarried(friction);
 

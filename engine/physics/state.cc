@@ -16,12 +16,9 @@ void permuteArray(std::vector<T>& a, const std::vector<int32_t>& order, std::vec
 }  // namespace
 
 void Particles::resize(size_t n) {
-  for (auto* a : {&x, &y, &R, &vx, &vy, &w, &theta, &fx, &fy, &tq}) {
-    reserveWithSlack(*a, n);
-    a->resize(n, 0.0);
-  }
-  reserveWithSlack(kind, n);
-  reserveWithSlack(id, n);
+  // No slack here: preparation adds disks one at a time, and an exact reserve on each would
+  // copy every array every time. Each neighbour rebuild's permute gives the slack.
+  for (auto* a : {&x, &y, &R, &vx, &vy, &w, &theta, &fx, &fy, &tq}) a->resize(n, 0.0);
   kind.resize(n, 0);
   id.resize(n, 0);
 }
