@@ -123,6 +123,73 @@ TEST(AdaptiveStep, EnergyBalanceClosesWithWeightedSubsteps) {
       << "substeps add up to whole steps";
 }
 
+Scene inertialAdaptiveScene(double dtFactor, double density) {
+  Scene sc = adaptiveScene(dtFactor);
+  sc.integrator = IntegratorKind::Inertial;
+  sc.density = density;
+  sc.restitution = 0.5;
+  return sc;
+}
+
+TEST(AdaptiveStep, InertialSubstepsStayInsideTheirStabilityLimit) {
+  // The inertial step is stable below dt^2 K < 4 m + 2 c_d dt: light disks (rho = 1) at
+  // dt_factor 10 are past it, heavy ones (rho = 1000) are not. Measured
+  // independently after each step with the masses at the substep's own length, dt lambda_max
+  // stays below the explicit limit 2; the light disks' steps are split, the heavy ones' only
+  // where the first step measures the speeds.
+  for (double density : {1.0, 1000.0}) {
+    Scene sc = inertialAdaptiveScene(10.0, density);
+    sc.adaptive_displacement = 100;  // only the stability bound binds
+    Simulation sim(sc);
+    sim.finishPreparation();
+    int most = 0;
+    double worst = 0;
+    for (int k = 0; k < 40 && !sim.done(); ++k) {
+      sim.advance(10);
+      ASSERT_EQ(checkState(sim), std::nullopt) << "rho " << density;
+      worst = std::max(worst, explicitStability(sim, 100).dtLambda);
+      if (k > 0) most = std::max(most, sim.substeps());
+    }
+    EXPECT_LT(worst, 1.5 * sc.adaptive_stability) << "rho " << density;
+    EXPECT_LT(worst, 2.0);
+    if (density == 1.0)
+      EXPECT_GE(most, 3) << "past the limit: split";
+    else
+      EXPECT_EQ(most, 1) << "within the limit: whole steps";
+  }
+}
+
+TEST(AdaptiveStep, InertialBalanceClosesWithWeightedSubsteps) {
+  // Sample by sample, P_ext = D_visc + D_normal + D_slid + D_roll + D_coll + dE_kin/dt + D_int
+  // to rounding with substeps of varying length: the powers enter by their share of dt, the
+  // kinetic energy changes by their sum over the interval's steps of dt. A tight displacement
+  // bound splits the steps; the non-affine speeds it needs are the inertial step's own.
+  Scene sc = inertialAdaptiveScene(2.0, 10.0);
+  sc.adaptive_displacement = 0.05;
+  Simulation sim(sc);
+  sim.finishPreparation();
+  int most = 0, samples = 0;
+  while (!sim.done()) {
+    sim.step();
+    most = std::max(most, sim.substeps());
+    if (!sim.sampleDue()) continue;
+    const Sample& s = sim.takeSample();
+    ++samples;
+    const double scale = std::abs(s.P_ext) + std::abs(s.D_visc) + std::abs(s.D_normal) +
+                         std::abs(s.D_slid) + std::abs(s.D_roll) + std::abs(s.D_coll) +
+                         std::abs(s.dEkin_dt) + std::abs(s.D_int);
+    ASSERT_GT(s.D_coll, 0.0) << "strain " << s.strain;
+    ASSERT_NEAR(
+        (s.P_ext - s.D_visc - s.D_normal - s.D_slid - s.D_roll - s.D_coll - s.dEkin_dt - s.D_int) /
+            scale,
+        0.0, 1e-10)
+        << "strain " << s.strain;
+  }
+  EXPECT_GT(samples, 5);
+  EXPECT_GE(most, 3) << "the displacement bound splits steps";
+  EXPECT_NEAR(sim.strain(), double(sim.shearSteps()) * sc.gammaDot() * sc.dt(), 1e-9);
+}
+
 TEST(AdaptiveStep, LeesEdwardsBoxClosesItsBalanceAndStaysStable) {
   // The bulk box: its barostat and sheared images advance by each substep like the walls do;
   // the sample balance closes and the substeps stay inside the stability limit.
@@ -236,9 +303,7 @@ TEST(AdaptiveStep, SceneChecks) {
   EXPECT_NE(presetErrorOf(R"({"dt_factor": 3})").find("adaptive_dt"), std::string::npos)
       << "a large explicit dt_factor names the adaptive step";
   EXPECT_EQ(presetErrorOf(R"({"dt_factor": 3, "adaptive_dt": true})"), "");
-  EXPECT_NE(presetErrorOf(R"({"adaptive_dt": true, "integrator": "inertial"})")
-                .find("'adaptive_dt' and 'integrator'"),
-            std::string::npos);
+  EXPECT_EQ(presetErrorOf(R"({"adaptive_dt": true, "integrator": "inertial"})"), "");
   EXPECT_EQ(presetErrorOf(R"({"adaptive_dt": true, "boundary": "lees_edwards"})"), "");
   EXPECT_NE(presetErrorOf(R"({"adaptive_stability": 0.5})").find("apply only with 'adaptive_dt'"),
             std::string::npos);

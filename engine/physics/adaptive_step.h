@@ -3,12 +3,15 @@
 // substep:
 //  - displacement: the fastest free disk's non-affine displacement in one substep (predicted
 //    from the last substep's speed) stays below adaptive_displacement overlap scales Delta D;
-//  - stability (explicit step only): dt lambda_max <= adaptive_stability, lambda_max of the
-//    drag-weighted contact stiffness from a power iteration warm-started from the last step's
-//    mode (physics/stiffest_mode.h), a few iterations once per step of the scene. It
-//    approaches lambda_max from below, so the explicit limit (2) keeps a margin of 2 at the
-//    default adaptive_stability of 1; the guards check it independently.
-// Observables stay per step of the scene's dt: substeps enter its sums weighted by their length.
+//  - stability (the explicit overdamped and inertial steps): dt lambda_max <=
+//    adaptive_stability, lambda_max of the drag-weighted contact stiffness from a power
+//    iteration warm-started from the last step's mode (physics/stiffest_mode.h), a few
+//    iterations once per step of the scene. It approaches lambda_max from below, so the
+//    explicit limit (2) keeps a margin of 2 at the default adaptive_stability of 1; the guards
+//    check it independently. The inertial step's drags gain 2 m / dt (its limit is
+//    dt^2 K < 4 m + 2 c_d dt), taken at the scene's whole dt.
+// Observables stay per step of the scene's dt: substeps enter its sums weighted by their length
+// (the inertial kinetic energy change, an energy, by their sum).
 #pragma once
 #include <limits>
 

@@ -78,6 +78,7 @@ StepRecord InertialExplicit::step(State& s, NeighborList& nl, Boundary* boundary
   const double sinceBuild = s.time + dt - nl.time0;
   const double affineShift = flow.gammaDot * sinceBuild;
   double dvisc = 0, dK = 0, dInt = 0, maxDisp2 = 0;
+  double maxU2 = 0, maxSpin2 = 0;  // squared non-affine speed and R domega (the adaptive step)
   for (size_t i = 0; i < p.size(); ++i) {
     const uint8_t kind = p.kind[i];
     double vx = 0, vy = 0, w = 0;
@@ -91,6 +92,7 @@ StepRecord InertialExplicit::step(State& s, NeighborList& nl, Boundary* boundary
       dvisc += cd * (vx * (vx - vax) + vy * (vy - vay));
       dK += 0.5 * m * ((vx * vx + vy * vy) - (vx0 * vx0 + vy0 * vy0));
       dInt += 0.5 * a * ((vx - vx0) * (vx - vx0) + (vy - vy0) * (vy - vy0));
+      maxU2 = std::max(maxU2, (vx - vax) * (vx - vax) + (vy - vay) * (vy - vay));
       if (friction) {
         const double inertia = diskMomentOfInertia(material_.density, R), b = inertia / dt;
         const double cr = material_.dragScale * rotationalDrag(R), w0 = fromAffine ? wa : p.w[i];
@@ -98,6 +100,7 @@ StepRecord InertialExplicit::step(State& s, NeighborList& nl, Boundary* boundary
         dvisc += cr * w * (w - wa);
         dK += 0.5 * inertia * (w * w - w0 * w0);
         dInt += 0.5 * b * (w - w0) * (w - w0);
+        maxSpin2 = std::max(maxSpin2, R * R * (w - wa) * (w - wa));
       } else {
         w = wa;  // no torques at all: the disks turn with the flow, as in the overdamped step
       }
@@ -110,6 +113,7 @@ StepRecord InertialExplicit::step(State& s, NeighborList& nl, Boundary* boundary
   rec.kineticChange = dK;
   rec.D_int = dInt;
   rec.maxDisp2 = maxDisp2;
+  rec.maxSpeed = std::sqrt(maxU2) + std::sqrt(maxSpin2);
   rec.D_coll = dashpotDissipation(s, nl, dashpot_);
   if (boundary) boundary->advance(s, dt);
   s.time += dt;

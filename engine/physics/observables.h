@@ -54,8 +54,9 @@ struct Sample {
   double I = NAN, St = NAN;            // inertial number gamma_dot D sqrt(rho/p), St = I^2 / J
   double E_kin = NAN, E_kin_na = NAN;  // kinetic energy: lab frame, relative to the affine flow
   double dEkin_dt = NAN;               // (E_kin change over the interval) / its duration
-  double D_coll = NAN, D_int = NAN;    // dashpot dissipation; the scheme's own term (leapfrog or implicit)
-  double Dt_coll = NAN;                // D_coll / (Omega p gamma_dot)
+  // The dashpots' dissipation; the scheme's own term (leapfrog or implicit).
+  double D_coll = NAN, D_int = NAN;
+  double Dt_coll = NAN;  // D_coll / (Omega p gamma_dot)
 
   // Every field by its log name, in log order (the JSONL writer and the averages use this).
   std::vector<std::pair<const char*, double>> fields() const;
@@ -76,6 +77,9 @@ struct SampleInputs {
   bool preshear = false;
   bool periodicY = false;  // Lees-Edwards: the bulk is the whole box, seam pairs via images
   double density = 0;      // > 0: inertial mode (disk mass rho pi R^2)
+  // Inertial mode: the scene's dt, the length of each of the interval's steps (dt above is
+  // the last substep's where the adaptive step splits them).
+  double stepDt = 0;
   bool implicitStep = false;  // overdamped_implicit: D_int is the scheme's own term
 };
 

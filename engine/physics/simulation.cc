@@ -289,7 +289,7 @@ void Simulation::stepShear() {
     SubstepBounds bounds;
     if (scene_.adaptive_dt) {
       // Once per step, and again while no contact is in touch (a warm start's first substep).
-      if (stabilityBound && !(stiffness > 0)) stiffness = shearStiffestRate();
+      if (stabilityBound && !(stiffness > 0)) stiffness = shearStiffestRate(dt);
       if (stiffness > 0) bounds.stability = scene_.adaptive_stability / stiffness;
       if (lastSpeed_ < 0)  // no speed known yet: a short first substep measures it
         bounds.displacement = kFirstSubstepShare * dt;
@@ -326,7 +326,9 @@ void Simulation::shearSubstep(double dt, double weight, bool preshear, StepRecor
   if (preshear || leesEdwards()) setTopWallDrag();  // follows H
   StepRecord r;
   if (scene_.inertial()) {
-    inertial_.setMaterial({scene_.density, scene_.restitution, 1.0, state_.step == 0});
+    // Only the shear's first substep starts from the affine flow: the later ones go on from it.
+    const bool first = state_.step == 0 && substeps_ == 0;
+    inertial_.setMaterial({scene_.density, scene_.restitution, 1.0, first});
     r = inertial_.step(state_, neighbors_, walls_.get(), in);
   } else if (scene_.implicit()) {
     r = implicit_.step(state_, neighbors_, walls_.get(), in);
@@ -355,6 +357,8 @@ void Simulation::shearSubstep(double dt, double weight, bool preshear, StepRecor
   sum.P_ext += weight * r.P_ext;
   sum.D_visc += weight * r.D_visc;
   sum.D_int += weight * r.D_int;
+  sum.D_coll += weight * r.D_coll;
+  sum.kineticChange += r.kineticChange;  // an energy, not a rate: the step's is their sum
   sum.gap += weight * r.gap;
   sum.maxDisp2 = r.maxDisp2;
   sum.maxSpeed = std::max(sum.maxSpeed, r.maxSpeed);
@@ -363,10 +367,14 @@ void Simulation::shearSubstep(double dt, double weight, bool preshear, StepRecor
 
 // lambda_max of the explicit shear step over the contacts in touch, refined by a few
 // iterations from the last step's mode (a cold start takes more); the top wall's height moves
-// with the disks once the pre-shear (whose affine barostat keeps it soft) is over.
-double Simulation::shearStiffestRate() {
+// with the disks once the pre-shear (whose affine barostat keeps it soft) is over. With
+// inertia the drags gain 2 m / dt at the whole step dt: lambda_max only falls as the substep
+// shortens, so a substep within adaptive_stability / lambda_max at dt is within it at its own
+// length too (by up to dt over the substep too short where the mass dominates).
+double Simulation::shearStiffestRate(double dt) {
   const double wallDrag = inPreshear() ? 0.0 : state_.walls.drag;
-  fillDragWeights(state_, law_.friction(), wallDrag, 0.0, 1.0, shearWeights_);
+  const double rho = scene_.inertial() ? scene_.density : 0.0;
+  fillDragWeights(state_, law_.friction(), wallDrag, rho, dt, shearWeights_);
   iterateStiffestMode(state_, neighbors_, law_, shearWeights_, kWarmModeIterations,
                       kColdModeIterations, shearMode_);
   return std::max(shearMode_.lambda, shearMode_.diagonal);
@@ -385,7 +393,7 @@ const Sample& Simulation::takeSample() {
                   scene_.gammaDot(), lastDt_,     scene_.bulk_margin};
   in.preshear = state_.step <= preshearEndStep_ && preshearEndStep_ > 0;
   in.periodicY = leesEdwards();
-  if (scene_.inertial()) in.density = scene_.density;
+  if (scene_.inertial()) in.density = scene_.density, in.stepDt = scene_.dt();
   in.implicitStep = scene_.implicit();
   const double previousStrain = samples_.empty() ? 0.0 : samples_.back().strain;
   samples_.push_back(measureSample(in, interval_, exact - contactsAtSample_));

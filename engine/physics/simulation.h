@@ -111,7 +111,7 @@ class Simulation {
   void stepPreparation();
   void stepShear();
   void shearSubstep(double dt, double weight, bool preshear, StepRecord& sum);
-  double shearStiffestRate();
+  double shearStiffestRate(double dt);  // dt: the whole step (the drags of the inertial mode)
   void startShear();
   void setTopWallDrag();
   void setImplicitSolver();  // from the scene: at construction and when it changes

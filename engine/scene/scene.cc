@@ -91,10 +91,6 @@ std::vector<std::string> checkSceneConsistency(const Scene& s) {
          "larger one into stable substeps";
     fail(m.str());
   }
-  if (s.adaptive_dt && s.inertial())
-    fail(
-        "fields 'adaptive_dt' and 'integrator' (\"inertial\") cannot be combined yet: the "
-        "adaptive step is written for the overdamped integrators");
   if (!s.adaptive_dt && (s.adaptive_displacement != Scene{}.adaptive_displacement ||
                          s.adaptive_stability != Scene{}.adaptive_stability))
     fail(

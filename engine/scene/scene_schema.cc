@@ -133,10 +133,9 @@ std::vector<FieldSpec> makeFields() {
           "adaptive_dt", &Scene::adaptive_dt,
           "Adaptive shear step: each step of dt is filled with equal substeps, so that the fastest "
           "disk moves at most adaptive_displacement Delta D per substep and, with the explicit "
-          "step, dt lambda_max stays at most adaptive_stability (lambda_max of the contacts in "
-          "touch, from a warm-started power iteration). dt_factor is then the longest step, and "
-          "may exceed 1 explicitly. "
-          "Not with the inertial mode."))),
+          "and inertial steps, dt lambda_max stays at most adaptive_stability (lambda_max of the "
+          "contacts in touch, from a warm-started power iteration; the inertial one counts the "
+          "disks' mass). dt_factor is then the longest step, and may exceed 1 explicitly."))),
       hashedWhenSet(live(
           number("adaptive_displacement", &Scene::adaptive_displacement, "Delta D",
                  "Adaptive step: the largest non-affine displacement of a disk's contact point per "
