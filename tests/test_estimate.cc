@@ -121,7 +121,12 @@ TEST(Estimate, SystematicsLineNamesEachKnobsOffset) {
   EXPECT_NE(m.find("Delta 0.001: phi +0.0061, mu +0.027 against Delta = 1e-4"), std::string::npos)
       << m;
   EXPECT_NE(m.find("N 400: phi +0.0044"), std::string::npos) << m;
-  EXPECT_NE(m.find("dt_factor 0.1: no effect resolved"), std::string::npos) << m;
+  // The three-seed row's phi at 0.1 against its 0.05 reference, to the printed digits.
+  const auto& dt = accuracyMaps()[0].dtFactor;
+  char expected[64];
+  std::snprintf(expected, sizeof expected, "dt_factor 0.1: phi %+.4f", dt[1].phi - dt[0].phi);
+  EXPECT_NE(m.find(expected), std::string::npos) << m;
+  EXPECT_GT(dt[2].phi - dt[0].phi, 0.002) << "0.2 is +0.0023 above 0.05, 3.6 standard errors";
   sc.Delta = 0.05;
   sc.dt_factor = 0.5;
   EXPECT_NE(describeSystematics(sc).find("Delta 0.05: beyond the map"), std::string::npos);
@@ -144,8 +149,11 @@ TEST(Estimate, FrictionlessScenesReadTheFrictionlessMapWithItsTimeStepRow) {
   sc.dt_factor = 0.02;  // finer than the row's reference: not measured, so no offset claimed
   EXPECT_NE(describeSystematics(sc).find("dt_factor 0.02: beyond the map"), std::string::npos);
   sc.dt_factor = 0.1;
-  sc.mu_p = 0.01;  // any friction: the frictional map, whose dt_factor row resolved no trend
-  EXPECT_NE(describeSystematics(sc).find("dt_factor 0.1: no effect resolved"), std::string::npos);
+  sc.mu_p = 0.01;  // any friction: the frictional map and its own (three-seed) row
+  const auto& frictional = accuracyMaps()[0].dtFactor;
+  std::snprintf(expected, sizeof expected, "dt_factor 0.1: phi %+.4f",
+                frictional[1].phi - frictional[0].phi);
+  EXPECT_NE(describeSystematics(sc).find(expected), std::string::npos);
 }
 
 TEST(Estimate, SystematicsTablesAreTheAccuracyMapsJson) {

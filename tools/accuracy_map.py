@@ -4,7 +4,10 @@
 chi with their errors, the deviation from the knob's finest setting (dt_factor and Delta: the
 smallest; N and the window: the largest; an integrator: the default explicit step at the
 point's Delta), and the cost
-(wall time, particle-steps per second). Writes OUT/accuracy.md (the table), OUT/accuracy.json
+(wall time, particle-steps per second). Each deviation is divided by two yardsticks: the combined
+block errors of the two means ("/ sigma"), and the scatter of a difference of two independent
+runs, sqrt 2 times the seed points' sample s.d. ("/ seeds"; needs the base point and at least
+two other seeds). Writes OUT/accuracy.md (the table), OUT/accuracy.json
 and OUT/accuracy.png (|deviation| of mu and phi against wall time, one curve per knob).
 
     /usr/bin/python3 tools/accuracy_map.py SWEEP_DIR OUT_DIR
@@ -106,6 +109,77 @@ def explicit_at_stiffness(row, base, delta_points):
     return match[0]
 
 
+def seed_scatter(base, seed_points):
+    """Sample s.d. of the seed runs' means (the base point's among them) per observable: how far
+    independent runs of one scene scatter, which the block errors of one window understate
+    where the run wanders more slowly than a block. 0 with fewer than three runs."""
+    runs = [base] + [r for r in seed_points if r is not base]
+    out = {"runs": len(runs)}
+    for o in OBSERVABLES:
+        means = [number(r[o]) for r in runs]
+        finite = len(runs) >= 3 and all(math.isfinite(m) for m in means)
+        out[o] = float(np.std(means, ddof=1)) if finite else 0.0
+    return out
+
+
+def seed_of(row):
+    v = row.get("seed", "")
+    return int(number(v)) if v != "" else DEFAULTS["seed"]
+
+
+def settings_of(knob, group, base, seed_points):
+    """A knob's settings in order, each as its runs: one run, or where the sweep ran a setting at
+    several seeds all of them, the default setting then with the seed points of those seeds."""
+    if knob in ("seed", "integrator"):
+        ordered = sorted(group, key=lambda r: (r is not base) if knob == "integrator"
+                         else number(setting(r, knob)))
+        return [[r] for r in ordered]
+    by_setting = {}
+    for r in group:
+        by_setting.setdefault(number(setting(r, knob)), []).append(r)
+    seeded = {seed_of(r) for runs in by_setting.values() if len(runs) > 1 for r in runs}
+    default = number(setting(base, knob))
+    by_setting[default] += [r for r in seed_points if seed_of(r) in seeded and r not in by_setting[default]]
+    return [sorted(by_setting[k], key=seed_of) for k in sorted(by_setting)]
+
+
+def reference_runs(ref, group, base, seed_points, knob):
+    """The runs of the reference's setting (all its seeds)."""
+    if knob in ("seed", "integrator"):
+        return [ref]
+    return next(runs for runs in settings_of(knob, group, base, seed_points) if any(x is ref for x in runs))
+
+
+def steadiness(runs):
+    if len(runs) == 1:
+        return runs[0]["steady"]
+    return f"{sum(r['steady'] == 'true' for r in runs)} of {len(runs)}"
+
+
+def compare(runs, refs, o, scatter, is_ref):
+    """Mean, error and deviation from the reference of observable o. One run: its block error,
+    the deviation from the reference's run at the same seed (else its first). Several seeds:
+    the seed mean with its standard error, the deviation the mean of the differences seed by
+    seed, with their standard error as both yardsticks."""
+    value = {seed_of(r): (number(r[o]), number(r.get(o + "_err"))) for r in runs}
+    ref_value = {seed_of(r): (number(r[o]), number(r.get(o + "_err"))) for r in refs}
+    if len(runs) == 1:
+        (seed, (v, e)), = value.items()
+        rv, re = ref_value.get(seed, next(iter(ref_value.values())))
+        return {"mean": v, "error": e, "deviation": v - rv,
+                "sigma": e if is_ref else math.hypot(e, re),
+                "seed_sigma": scatter[o] if is_ref else math.sqrt(2) * scatter[o]}
+    means = [v for v, _ in value.values()]
+    mean, error = float(np.mean(means)), float(np.std(means, ddof=1) / math.sqrt(len(means)))
+    if is_ref:
+        return {"mean": mean, "error": error, "deviation": 0.0, "sigma": error, "seed_sigma": error}
+    common = sorted(set(value) & set(ref_value))
+    diffs = [value[k][0] - ref_value[k][0] for k in common]
+    spread = float(np.std(diffs, ddof=1) / math.sqrt(len(diffs))) if len(diffs) >= 2 else math.nan
+    return {"mean": mean, "error": error, "deviation": float(np.mean(diffs)) if diffs else math.nan,
+            "sigma": spread, "seed_sigma": spread}
+
+
 def main(argv):
     if len(argv) != 3:
         sys.exit(__doc__)
@@ -129,8 +203,10 @@ def main(argv):
         return number(r[key]), number(r.get(key + "_err"))
 
     result = {}
-    lines = ["| knob | setting | steady | mu | phi | L | chi | d mu / sigma | d phi / sigma | wall s | particle-steps/s |",
-             "|---|---|---|---|---|---|---|---|---|---|---|"]
+    scatter = seed_scatter(base, knobs.get("seed", []))
+    lines = ["| knob | setting | steady | mu | phi | L | chi | d mu / sigma | d phi / sigma | "
+             "d mu / seeds | d phi / seeds | wall s | particle-steps/s |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for knob in ("seed", "dt_factor", "Delta", "N", "strain", "integrator"):
         group = knobs.get(knob)
         if not group:
@@ -143,35 +219,44 @@ def main(argv):
             pick = FINEST[knob]
             target = pick(number(setting(r, knob)) for r in group)
             ref = next(r for r in group if number(setting(r, knob)) == target)
-        group.sort(key=lambda r: (r is not base) if knob == "integrator" else number(setting(r, knob)))
         result[knob] = []
-        for r in group:
+        for runs in settings_of(knob, group, base, knobs.get("seed", [])):
+            r = runs[0]
             if knob == "integrator":
                 ref = explicit_at_stiffness(r, base, knobs.get("Delta", []))
-            entry = {"setting": setting(r, knob), "steady": r["steady"], "reference": r is ref,
-                     "wall_seconds": number(r["wall_seconds"]),
-                     "particle_steps_per_s": number(r["particle_steps"]) / number(r["wall_seconds"])}
+            refs = reference_runs(ref, group, base, knobs.get("seed", []), knob)
+            is_ref = any(x is ref for x in runs)
+            walls = [number(x["wall_seconds"]) for x in runs]
+            entry = {"setting": setting(r, knob), "steady": steadiness(runs), "reference": is_ref,
+                     "seeds": [seed_of(x) for x in runs],
+                     "wall_seconds": sum(walls) / len(walls),
+                     "particle_steps_per_s": sum(number(x["particle_steps"]) for x in runs) / sum(walls)}
             for o in OBSERVABLES:
-                v, e = value(r, o)
-                rv, re = value(ref, o)
-                entry[o] = {"mean": v, "error": e, "deviation": v - rv,
-                            "sigma": math.hypot(e, re) if r is not ref else e}
+                entry[o] = compare(runs, refs, o, scatter, is_ref)
             result[knob].append(entry)
+            shown = entry["setting"] + (f" (seeds {', '.join(map(str, entry['seeds']))})" if len(runs) > 1 else "")
 
             def cell(o, digits):
                 x = entry[o]
                 return f"{x['mean']:.{digits}f} ± {x['error']:.{digits}f}"
 
-            def dev(o):
+            def dev(o, yardstick="sigma"):
                 x = entry[o]
                 if entry["reference"]:
                     return "reference"
-                return f"{x['deviation'] / x['sigma']:+.1f}" if x["sigma"] > 0 else "-"
+                return f"{x['deviation'] / x[yardstick]:+.1f}" if x[yardstick] > 0 else "-"
 
-            lines.append(f"| {knob} | {entry['setting']} | {entry['steady']} | {cell('mu', 3)} | {cell('phi', 4)} | "
+            lines.append(f"| {knob} | {shown} | {entry['steady']} | {cell('mu', 3)} | {cell('phi', 4)} | "
                          f"{cell('L', 2)} | {cell('chi', 3)} | {dev('mu')} | {dev('phi')} | "
+                         f"{dev('mu', 'seed_sigma')} | {dev('phi', 'seed_sigma')} | "
                          f"{entry['wall_seconds']:.0f} | {entry['particle_steps_per_s']:.3g}{per_step(r)} |")
+    if any(scatter[o] > 0 for o in OBSERVABLES):
+        lines.append("")
+        lines.append(f"Seed scatter (sample s.d. of the {scatter['runs']} seed runs' means; a '/ seeds' "
+                     "column divides by sqrt 2 times it, the scatter of a difference of two runs): " +
+                     ", ".join(f"{o} {scatter[o]:.3g}" for o in OBSERVABLES) + ".")
     open(os.path.join(out, "accuracy.md"), "w").write("\n".join(lines) + "\n")
+    result["seed_scatter"] = scatter
     json.dump(strict(result), open(os.path.join(out, "accuracy.json"), "w"), indent=1, allow_nan=False)
 
     fig, axes = plt.subplots(1, 2, figsize=(12, 4.8))
@@ -181,11 +266,13 @@ def main(argv):
             spread = float(np.std(seeds, ddof=1))
             ax.axhspan(-spread, spread, color="grey", alpha=0.2, label=f"seed scatter (1 s.d., {len(seeds)} runs)")
         for knob, entries in result.items():
+            if knob == "seed_scatter":
+                continue
             pts = [e for e in entries if not e["reference"]]
             if not pts or knob == "seed":
                 continue
             ax.errorbar([e["wall_seconds"] for e in pts], [e[o]["deviation"] for e in pts],
-                        yerr=[e[o]["sigma"] for e in pts], marker="o", capsize=3, label=knob)
+                        yerr=[e[o]["sigma"] if math.isfinite(e[o]["sigma"]) else 0.0 for e in pts], marker="o", capsize=3, label=knob)
             for e in pts:
                 tag = e["setting"].split(",")[0] + "".join(
                     ", " + part.strip() for part in e["setting"].split(",")[1:] if "Delta" in part)

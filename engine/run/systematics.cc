@@ -20,9 +20,13 @@ const std::vector<AccuracyMap> kMaps = {
      {{4000, 0.753917592, 0.7227050347},
       {1000, 0.7298539213, 0.7250123913},
       {250, 0.6581054466, 0.7282455202}},
-     {},  // phi within 0.004 between 0.05 and 0.3, not monotonic; mu within its error bars
-     0.02,
-     0.0008,
+     // Means over seeds 7, 8 and 9 at each dt_factor (the row's points are paired by seed).
+     {{0.05, 0.7243230619666666, 0.7230411176666666},
+      {0.1, 0.7367710855333334, 0.7245695866333333},
+      {0.2, 0.7256411922666667, 0.7252517190000001},
+      {0.3, 0.7029112686, 0.7224125238666667}},
+     0.031,  // seeds 7 to 11 at the defaults
+     0.0012,
      ""},
     {"mu_p 0, J 1e-2, 1,000 disks",
      "docs/images/accuracy-frictionless/accuracy.json",
@@ -39,9 +43,6 @@ const std::vector<AccuracyMap> kMaps = {
      0.04,
      0.0004,
      "no trend resolved (250 to 16,000 disks: phi within 0.0071, not monotonic)"}};
-// dt_factor where a map has no trend: the range its row measured.
-constexpr double kDtFactorMin = 0.05, kDtFactorMax = 0.3;
-
 std::string signedNumber(double v, const char* format) {
   char buf[32];
   std::snprintf(buf, sizeof buf, format, v);
@@ -99,7 +100,7 @@ std::string describeSystematics(const Scene& s) {
     std::snprintf(buf, sizeof buf, "; N %lld: phi %s, mu %s against 4,000 disks", (long long)s.N,
                   signedNumber(n.phi, "%.4f").c_str(), signedNumber(n.mu, "%.3f").c_str());
   m += buf;
-  const Offset t = map.dtFactor.empty() ? Offset{} : offsetFromMap(map.dtFactor, s.dt_factor);
+  const Offset t = offsetFromMap(map.dtFactor, s.dt_factor);
   if (s.adaptive_dt)
     std::snprintf(buf, sizeof buf,
                   "; adaptive step (dt_factor %g the longest): see docs/accuracy.md \"The "
@@ -109,12 +110,10 @@ std::string describeSystematics(const Scene& s) {
     std::snprintf(buf, sizeof buf,
                   "; dt_factor %g (implicit): see docs/accuracy.md \"The implicit step\"",
                   s.dt_factor);
-  else if (!map.dtFactor.empty() && t.inMap && s.dt_factor >= map.dtFactor.front().setting)
+  else if (t.inMap && s.dt_factor >= map.dtFactor.front().setting)
     // mu's row stays within the seed scatter: only phi's trend is resolved.
     std::snprintf(buf, sizeof buf, "; dt_factor %g: phi %s against dt_factor 0.05 (mu: no trend)",
                   s.dt_factor, signedNumber(t.phi, "%.4f").c_str());
-  else if (map.dtFactor.empty() && s.dt_factor >= kDtFactorMin && s.dt_factor <= kDtFactorMax)
-    std::snprintf(buf, sizeof buf, "; dt_factor %g: no effect resolved (0.05 to 0.3)", s.dt_factor);
   else
     std::snprintf(buf, sizeof buf, "; dt_factor %g: beyond the map (0.05 to 0.3)", s.dt_factor);
   m += buf;

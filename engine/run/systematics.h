@@ -21,7 +21,7 @@ struct AccuracyMap {
   // Each knob's rows, finest setting first (the knob's reference).
   std::vector<MapPoint> delta;           // reference 1e-4
   std::vector<MapPoint> n;               // reference 4,000; empty: no trend resolved
-  std::vector<MapPoint> dtFactor;        // reference 0.05; empty: no trend resolved
+  std::vector<MapPoint> dtFactor;        // reference 0.05
   double seedScatterMu, seedScatterPhi;  // the yardstick: three seeds of the scene
   const char* noTrendInN;                // what the N row showed instead, where n is empty
 };
