@@ -1,5 +1,5 @@
 # Google Benchmark kernels. Run: ./build/bench/shearlab_bench (see docs/benchmarks.md).
-add_executable(shearlab_bench engine_throughput.cc boundary_module.cc rigidity.cc steady_state.cc
+add_executable(shearlab_bench engine_throughput.cc branch_memory.cc boundary_module.cc rigidity.cc steady_state.cc
                               bench_states.cc core_latency.cc)
 target_link_libraries(shearlab_bench PRIVATE shearlab_engine benchmark::benchmark)
 
