@@ -42,6 +42,28 @@ TEST(AdaptiveStep, SplitsIntoTheFewestEqualPartsWithinItsBudget) {
   EXPECT_EQ(nextSubstep(1.0, b, 100), 1.0) << "it fits";
 }
 
+// Runs `rounds` of `steps` steps with only the stability bound binding, and measures dt
+// lambda_max independently (a long power iteration) after each round: the worst of those, and
+// the most substeps of a step (from round `countFrom` on; round 0's first step measures the
+// speeds in short substeps).
+struct StabilityRun {
+  double worst = 0;
+  int most = 0;
+};
+StabilityRun runStabilityBound(Scene sc, int rounds, int steps, int countFrom) {
+  sc.adaptive_displacement = 100;
+  Simulation sim(sc);
+  sim.finishPreparation();
+  StabilityRun run;
+  for (int k = 0; k < rounds && !sim.done(); ++k) {
+    sim.advance(steps);
+    EXPECT_EQ(checkState(sim), std::nullopt) << "round " << k;
+    run.worst = std::max(run.worst, explicitStability(sim, 100).dtLambda);
+    if (k >= countFrom) run.most = std::max(run.most, sim.substeps());
+  }
+  return run;
+}
+
 TEST(AdaptiveStep, SubstepsStayWellInsideTheStabilityLimit) {
   // dt_factor 3 is 8x past the explicit limit. Every substep is chosen for dt lambda_max <=
   // adaptive_stability from the mode at the start of its step; measured independently after
@@ -52,21 +74,11 @@ TEST(AdaptiveStep, SubstepsStayWellInsideTheStabilityLimit) {
   for (double stability : {0.5, 1.0, 1.3}) {
     Scene sc = adaptiveScene(3.0);
     sc.adaptive_stability = stability;
-    sc.adaptive_displacement = 100;  // only the stability bound binds
-    Simulation sim(sc);
-    sim.finishPreparation();
-    int most = 0;
-    double worst = 0;
-    for (int k = 0; k < 60 && !sim.done(); ++k) {
-      sim.advance(20);
-      ASSERT_EQ(checkState(sim), std::nullopt);
-      worst = std::max(worst, explicitStability(sim, 100).dtLambda);
-      most = std::max(most, sim.substeps());
-    }
-    EXPECT_LT(worst, 1.5 * stability) << "adaptive_stability " << stability;
-    EXPECT_LT(worst, 2.0);
-    EXPECT_GT(worst, 0.7 * stability) << "the bound is not wasteful";
-    EXPECT_GE(most, 3) << "dt_factor 3 is split";
+    const StabilityRun run = runStabilityBound(sc, 60, 20, 0);
+    EXPECT_LT(run.worst, 1.5 * stability) << "adaptive_stability " << stability;
+    EXPECT_LT(run.worst, 2.0);
+    EXPECT_GT(run.worst, 0.7 * stability) << "the bound is not wasteful";
+    EXPECT_GE(run.most, 3) << "dt_factor 3 is split";
   }
 }
 
@@ -138,24 +150,14 @@ TEST(AdaptiveStep, InertialSubstepsStayInsideTheirStabilityLimit) {
   // stays below the explicit limit 2; the light disks' steps are split, the heavy ones' only
   // where the first step measures the speeds.
   for (double density : {1.0, 1000.0}) {
-    Scene sc = inertialAdaptiveScene(10.0, density);
-    sc.adaptive_displacement = 100;  // only the stability bound binds
-    Simulation sim(sc);
-    sim.finishPreparation();
-    int most = 0;
-    double worst = 0;
-    for (int k = 0; k < 40 && !sim.done(); ++k) {
-      sim.advance(10);
-      ASSERT_EQ(checkState(sim), std::nullopt) << "rho " << density;
-      worst = std::max(worst, explicitStability(sim, 100).dtLambda);
-      if (k > 0) most = std::max(most, sim.substeps());
-    }
-    EXPECT_LT(worst, 1.5 * sc.adaptive_stability) << "rho " << density;
-    EXPECT_LT(worst, 2.0);
+    const Scene sc = inertialAdaptiveScene(10.0, density);
+    const StabilityRun run = runStabilityBound(sc, 40, 10, 1);
+    EXPECT_LT(run.worst, 1.5 * sc.adaptive_stability) << "rho " << density;
+    EXPECT_LT(run.worst, 2.0);
     if (density == 1.0)
-      EXPECT_GE(most, 3) << "past the limit: split";
+      EXPECT_GE(run.most, 3) << "past the limit: split";
     else
-      EXPECT_EQ(most, 1) << "within the limit: whole steps";
+      EXPECT_EQ(run.most, 1) << "within the limit: whole steps";
   }
 }
 
