@@ -4,7 +4,8 @@
 // force pass over the same frozen sheared state again and again (the pattern repeats
 // exactly), or cycling through eight copies whose disks are jittered by `jitter` diameters
 // (1e-3: about Delta, so some contacts open or close and no pattern repeats within eight
-// passes). Args: N, jitter in 1e-4 D. See docs/benchmarks.md "Cost against system size".
+// passes). Args: N, jitter in 1e-4 D, threads (each thread's core then holds only its own
+// rows' pattern). See docs/benchmarks.md "Cost against system size".
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -18,6 +19,7 @@ namespace {
 void BM_ContactForces(benchmark::State& state) {
   const int64_t N = state.range(0);
   const double jitter = 1e-4 * static_cast<double>(state.range(1));
+  const int threads = static_cast<int>(state.range(2));
   auto sim = shearedState(N, 0.5, 1);
   State s = sim->state();
   NeighborList nl = sim->neighbors();
@@ -41,7 +43,7 @@ void BM_ContactForces(benchmark::State& state) {
     std::copy(xi.begin(), xi.end(), nl.xi.begin());
     state.ResumeTiming();
     ContactPower power;
-    computeContactForces(s, nl, law, sim->dt(), true, power, 1);
+    computeContactForces(s, nl, law, sim->dt(), true, power, threads);
     benchmark::DoNotOptimize(power);
   }
   state.counters["ns_per_grain"] =
@@ -49,8 +51,8 @@ void BM_ContactForces(benchmark::State& state) {
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_ContactForces)
-    ->ArgsProduct({{1000, 4000, 16000, 64000}, {0, 10}})
-    ->ArgNames({"N", "jitter_1e-4"})
+    ->ArgsProduct({{1000, 4000, 16000, 64000}, {0, 10}, {1, 2}})
+    ->ArgNames({"N", "jitter_1e-4", "threads"})
     ->UseRealTime()
     ->Unit(benchmark::kMicrosecond);
 
