@@ -8,6 +8,7 @@
 
 #include "engine/io/binary_io.h"
 #include "engine/physics/adaptive_step.h"
+#include "engine/physics/inertia.h"
 #include "engine/run/guards.h"
 #include "preset_errors.h"
 #include "test_support.h"
@@ -56,10 +57,12 @@ StabilityRun runStabilityBound(Scene sc, int rounds, int steps, int countFrom) {
   sim.finishPreparation();
   StabilityRun run;
   for (int k = 0; k < rounds && !sim.done(); ++k) {
-    sim.advance(steps);
+    for (int i = 0; i < steps && !sim.done(); ++i) {
+      sim.advance(1);
+      if (k >= countFrom) run.most = std::max(run.most, sim.substeps());
+    }
     EXPECT_EQ(checkState(sim), std::nullopt) << "round " << k;
     run.worst = std::max(run.worst, explicitStability(sim, 100).dtLambda);
-    if (k >= countFrom) run.most = std::max(run.most, sim.substeps());
   }
   return run;
 }
@@ -145,20 +148,43 @@ Scene inertialAdaptiveScene(double dtFactor, double density) {
 
 TEST(AdaptiveStep, InertialSubstepsStayInsideTheirStabilityLimit) {
   // The inertial step is stable below dt^2 K < 4 m + 2 c_d dt: light disks (rho = 1) at
-  // dt_factor 10 are past it, heavy ones (rho = 1000) are not. Measured
-  // independently after each step with the masses at the substep's own length, dt lambda_max
-  // stays below the explicit limit 2; the light disks' steps are split, the heavy ones' only
-  // where the first step measures the speeds.
+  // dt_factor 10 are far past it, heavy ones (rho = 1000) about at it. Measured independently
+  // after each round with the masses at the substep's own length, dt lambda_max stays below
+  // the explicit limit 2; the light disks' steps are split into several substeps, the heavy
+  // ones' at most in two (after the first step, which measures the speeds).
   for (double density : {1.0, 1000.0}) {
-    const Scene sc = inertialAdaptiveScene(10.0, density);
+    Scene sc = inertialAdaptiveScene(10.0, density);
+    sc.restitution = 1;  // no dashpots: the masses' bound alone
     const StabilityRun run = runStabilityBound(sc, 40, 10, 1);
     EXPECT_LT(run.worst, 1.5 * sc.adaptive_stability) << "rho " << density;
     EXPECT_LT(run.worst, 2.0);
     if (density == 1.0)
-      EXPECT_GE(run.most, 3) << "past the limit: split";
+      EXPECT_GE(run.most, 4) << "far past the limit: split";
     else
-      EXPECT_EQ(run.most, 1) << "within the limit: whole steps";
+      EXPECT_LE(run.most, 2) << "about at the limit";
   }
+}
+
+TEST(AdaptiveStep, InertialDashpotsKeepTheirMargin) {
+  // The dashpots act with the last velocities: a heavy pair at restitution 0.1 (damping ratio
+  // 0.59) and dt lambda_max = 1.5 has a spectral radius of ~1.6 per substep. The bound takes
+  // them into account (dampedStability, whose margin identity is checked first): with them
+  // the step is split where without them (restitution 1) it is not, and the run stays finite
+  // and within its overlap bound.
+  EXPECT_DOUBLE_EQ(dampedStability(1.3, 0.0), 1.3);
+  for (double restitution : {0.1, 0.5}) {
+    const double s = dampedStability(1.5, dampingRatio(restitution));
+    EXPECT_NEAR(s + 2 * std::sqrt(2.0) * dampingRatio(restitution) * std::sqrt(s), 1.5, 1e-12);
+  }
+  auto mostSubsteps = [](double restitution) {
+    Scene sc = inertialAdaptiveScene(10.0, 1000.0);
+    sc.restitution = restitution;
+    sc.adaptive_stability = 1.5;
+    return runStabilityBound(sc, 30, 20, 1).most;
+  };
+  const int damped = mostSubsteps(0.1), elastic = mostSubsteps(1.0);
+  EXPECT_GT(damped, elastic) << "the dashpots' share shortens the substeps";
+  EXPECT_GE(damped, 2);
 }
 
 TEST(AdaptiveStep, InertialBalanceClosesWithWeightedSubsteps) {

@@ -12,4 +12,9 @@ double nextSubstep(double remaining, const SubstepBounds& bounds, double maxPart
   return remaining / parts;
 }
 
+double dampedStability(double stability, double zeta) {
+  const double root = std::sqrt(2 * zeta * zeta + stability) - std::sqrt(2.0) * zeta;
+  return root * root;
+}
+
 }  // namespace shearlab

@@ -32,6 +32,14 @@ struct SubstepBounds {
 // exactly `remaining`). A NaN bound is no bound; a zero one asks for maxParts parts.
 double nextSubstep(double remaining, const SubstepBounds& bounds, double maxParts);
 
+// The dt lambda_max a substep of the inertial step may have with its normal dashpots of
+// damping ratio zeta. They act with the last velocities (explicitly), so a mode is stable only
+// below h^2 K + 2 c_n h < 4 m + 2 c_d h, while lambda_max counts K against the drags and masses
+// alone. With s = h lambda_max, 2 c_n h / (2 m + c_d h) <= 2 sqrt 2 zeta sqrt(s) in every regime
+// (the heavy disks' is the worst), so s + 2 sqrt 2 zeta sqrt(s) <= stability keeps the
+// undamped margin: s = (sqrt(2 zeta^2 + stability) - sqrt 2 zeta)^2. zeta = 0 gives stability.
+double dampedStability(double stability, double zeta);
+
 // Substeps one step may take: a bound that collapses (a speed that overflows in a run going
 // bad) cannot hang the step; the last substep takes what remains and the guards judge it.
 inline constexpr int kMaxSubstepsPerStep = 100000;

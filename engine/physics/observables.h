@@ -79,7 +79,7 @@ struct SampleInputs {
   double density = 0;      // > 0: inertial mode (disk mass rho pi R^2)
   // Inertial mode: the scene's dt, the length of each of the interval's steps (dt above is
   // the last substep's where the adaptive step splits them).
-  double stepDt = 0;
+  double sceneDt = 0;
   bool implicitStep = false;  // overdamped_implicit: D_int is the scheme's own term
 };
 

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "engine/physics/adaptive_step.h"
+#include "engine/physics/inertia.h"
 #include "engine/physics/lees_edwards.h"
 #include "engine/physics/lees_edwards_images.h"
 #include "engine/physics/prepare.h"
@@ -290,7 +291,7 @@ void Simulation::stepShear() {
     if (scene_.adaptive_dt) {
       // Once per step, and again while no contact is in touch (a warm start's first substep).
       if (stabilityBound && !(stiffness > 0)) stiffness = shearStiffestRate(dt);
-      if (stiffness > 0) bounds.stability = scene_.adaptive_stability / stiffness;
+      if (stiffness > 0) bounds.stability = substepStability() / stiffness;
       if (lastSpeed_ < 0)  // no speed known yet: a short first substep measures it
         bounds.displacement = kFirstSubstepShare * dt;
       else if (lastSpeed_ > 0)
@@ -380,6 +381,11 @@ double Simulation::shearStiffestRate(double dt) {
   return std::max(shearMode_.lambda, shearMode_.diagonal);
 }
 
+double Simulation::substepStability() const {
+  if (!scene_.inertial() || !(scene_.restitution < 1)) return scene_.adaptive_stability;
+  return dampedStability(scene_.adaptive_stability, dampingRatio(scene_.restitution));
+}
+
 bool Simulation::sampleDue() const {
   if (phase_ != Phase::Shear && phase_ != Phase::Done) return false;
   return interval_.steps > 0 && state_.step - lastSampleStep_ >= stepsPerSample_;
@@ -393,7 +399,7 @@ const Sample& Simulation::takeSample() {
                   scene_.gammaDot(), lastDt_,     scene_.bulk_margin};
   in.preshear = state_.step <= preshearEndStep_ && preshearEndStep_ > 0;
   in.periodicY = leesEdwards();
-  if (scene_.inertial()) in.density = scene_.density, in.stepDt = scene_.dt();
+  if (scene_.inertial()) in.density = scene_.density, in.sceneDt = scene_.dt();
   in.implicitStep = scene_.implicit();
   const double previousStrain = samples_.empty() ? 0.0 : samples_.back().strain;
   samples_.push_back(measureSample(in, interval_, exact - contactsAtSample_));

@@ -112,6 +112,8 @@ class Simulation {
   void stepShear();
   void shearSubstep(double dt, double weight, bool preshear, StepRecord& sum);
   double shearStiffestRate(double dt);  // dt: the whole step (the drags of the inertial mode)
+  // adaptive_stability, less what the inertial step's dashpots need (dampedStability).
+  double substepStability() const;
   void startShear();
   void setTopWallDrag();
   void setImplicitSolver();  // from the scene: at construction and when it changes

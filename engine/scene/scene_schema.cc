@@ -143,10 +143,11 @@ std::vector<FieldSpec> makeFields() {
                  0, 100, true))),
       hashedWhenSet(live(number(
           "adaptive_stability", &Scene::adaptive_stability, "-",
-          "Adaptive explicit step: dt lambda_max of a substep, lambda_max from the contacts at "
-          "the start of its step (the explicit step is unstable above 2, and contacts switching "
-          "within a step raise lambda_max by up to ~30%; at most 1 every mode decays without "
-          "overshooting).",
+          "Adaptive explicit or inertial step: dt lambda_max of a substep, lambda_max from the "
+          "contacts at the start of its step (the explicit step is unstable above 2, and contacts "
+          "switching within a step raise lambda_max by up to ~30%; at most 1 every overdamped "
+          "mode decays without overshooting; the inertial step counts the masses, and with "
+          "restitution below 1 keeps the same margin with its dashpots).",
           0, 1.5, true))),
       number("aspect", &Scene::aspect, "-", "Box shape L_x / H when Lx is 0.", 0.05, 20),
       number("Lx", &Scene::Lx, "D", "Periodic box width; 0 means from N and aspect.", 0, 1e6),
