@@ -126,7 +126,17 @@ TEST(Estimate, SystematicsLineNamesEachKnobsOffset) {
   char expected[64];
   std::snprintf(expected, sizeof expected, "dt_factor 0.1: phi %+.4f", dt[1].phi - dt[0].phi);
   EXPECT_NE(m.find(expected), std::string::npos) << m;
-  EXPECT_GT(dt[2].phi - dt[0].phi, 0.002) << "0.2 is +0.0023 above 0.05, 3.6 standard errors";
+  // Between two settings, log-linearly (0.15 is not a grid point).
+  const double t = std::log(0.15 / 0.1) / std::log(0.2 / 0.1);
+  std::snprintf(expected, sizeof expected, "dt_factor 0.15: phi %+.4f",
+                dt[1].phi + t * (dt[2].phi - dt[1].phi) - dt[0].phi);
+  Scene between = sc;
+  between.dt_factor = 0.15;
+  EXPECT_NE(describeSystematics(between).find(expected), std::string::npos);
+  Scene inertial = sc;  // the maps are of the overdamped step
+  inertial.integrator = IntegratorKind::Inertial;
+  EXPECT_NE(describeSystematics(inertial).find("dt_factor 0.1 (inertial): not in the map"),
+            std::string::npos);
   sc.Delta = 0.05;
   sc.dt_factor = 0.5;
   EXPECT_NE(describeSystematics(sc).find("Delta 0.05: beyond the map"), std::string::npos);

@@ -253,7 +253,8 @@ def main(argv):
     if any(scatter[o] > 0 for o in OBSERVABLES):
         lines.append("")
         lines.append(f"Seed scatter (sample s.d. of the {scatter['runs']} seed runs' means; a '/ seeds' "
-                     "column divides by sqrt 2 times it, the scatter of a difference of two runs): " +
+                     "column divides a one-seed row's deviation by sqrt 2 times it, the scatter of a difference of two "
+                     "runs, and a row at several seeds by its paired standard error): " +
                      ", ".join(f"{o} {scatter[o]:.3g}" for o in OBSERVABLES) + ".")
     open(os.path.join(out, "accuracy.md"), "w").write("\n".join(lines) + "\n")
     result["seed_scatter"] = scatter

@@ -61,6 +61,7 @@ const AccuracyMap& accuracyMapFor(const Scene& s) {
 
 Offset offsetFromMap(const std::vector<MapPoint>& map, double setting) {
   Offset o;
+  if (map.empty()) return o;  // no row: nothing measured
   const MapPoint& ref = map.front();
   const bool increasing = map.back().setting > ref.setting;  // away from the reference
   const auto beyond = [&](double a, double b) { return increasing ? a > b : a < b; };
@@ -105,6 +106,11 @@ std::string describeSystematics(const Scene& s) {
     std::snprintf(buf, sizeof buf,
                   "; adaptive step (dt_factor %g the longest): see docs/accuracy.md \"The "
                   "adaptive step\"",
+                  s.dt_factor);
+  else if (s.inertial())
+    std::snprintf(buf, sizeof buf,
+                  "; dt_factor %g (inertial): not in the map, see docs/accuracy.md \"With "
+                  "inertia\"",
                   s.dt_factor);
   else if (s.implicit())
     std::snprintf(buf, sizeof buf,
