@@ -12,6 +12,7 @@
 
 #include "bench_states.h"
 #include "engine/physics/contacts.h"
+#include "engine/physics/thread_team.h"
 
 namespace shearlab::bench {
 namespace {
@@ -41,6 +42,7 @@ void BM_ContactForces(benchmark::State& state) {
     std::copy(ys[c].begin(), ys[c].end(), s.p.y.begin());
     std::copy(pairs.begin(), pairs.end(), nl.pairs.begin());
     std::copy(xi.begin(), xi.end(), nl.xi.begin());
+    ThreadTeam::run(threads, [](int, int) {});  // the workers awake, as between steps
     state.ResumeTiming();
     ContactPower power;
     computeContactForces(s, nl, law, sim->dt(), true, power, threads);
