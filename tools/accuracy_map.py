@@ -143,13 +143,6 @@ def settings_of(knob, group, base, seed_points):
     return [sorted(by_setting[k], key=seed_of) for k in sorted(by_setting)]
 
 
-def reference_runs(ref, group, base, seed_points, knob):
-    """The runs of the reference's setting (all its seeds)."""
-    if knob in ("seed", "integrator"):
-        return [ref]
-    return next(runs for runs in settings_of(knob, group, base, seed_points) if any(x is ref for x in runs))
-
-
 def steadiness(runs):
     if len(runs) == 1:
         return runs[0]["steady"]
@@ -199,9 +192,6 @@ def main(argv):
         if k is not None:
             knobs.setdefault(k, [base]).append(r)
 
-    def value(r, key):
-        return number(r[key]), number(r.get(key + "_err"))
-
     result = {}
     scatter = seed_scatter(base, knobs.get("seed", []))
     lines = ["| knob | setting | steady | mu | phi | L | chi | d mu / sigma | d phi / sigma | "
@@ -220,11 +210,13 @@ def main(argv):
             target = pick(number(setting(r, knob)) for r in group)
             ref = next(r for r in group if number(setting(r, knob)) == target)
         result[knob] = []
-        for runs in settings_of(knob, group, base, knobs.get("seed", [])):
+        settings = settings_of(knob, group, base, knobs.get("seed", []))
+        for runs in settings:
             r = runs[0]
             if knob == "integrator":
                 ref = explicit_at_stiffness(r, base, knobs.get("Delta", []))
-            refs = reference_runs(ref, group, base, knobs.get("seed", []), knob)
+            # The runs of the reference's setting, all its seeds (one run for seed and integrator).
+            refs = next((s for s in settings if any(x is ref for x in s)), [ref])
             is_ref = any(x is ref for x in runs)
             walls = [number(x["wall_seconds"]) for x in runs]
             entry = {"setting": setting(r, knob), "steady": steadiness(runs), "reference": is_ref,
