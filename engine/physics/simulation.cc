@@ -283,6 +283,7 @@ void Simulation::stepShear() {
   const int64_t step = state_.step;
   const bool preshear = inPreshear();  // fixed over the step: substeps keep state_.step
   const bool stabilityBound = scene_.adaptive_dt && !scene_.implicit();
+  const double stability = substepStability();
   double stiffness = 0;
   StepRecord sum;
   substeps_ = 0;
@@ -291,7 +292,7 @@ void Simulation::stepShear() {
     if (scene_.adaptive_dt) {
       // Once per step, and again while no contact is in touch (a warm start's first substep).
       if (stabilityBound && !(stiffness > 0)) stiffness = shearStiffestRate(dt);
-      if (stiffness > 0) bounds.stability = substepStability() / stiffness;
+      if (stiffness > 0) bounds.stability = stability / stiffness;
       if (lastSpeed_ < 0)  // no speed known yet: a short first substep measures it
         bounds.displacement = kFirstSubstepShare * dt;
       else if (lastSpeed_ > 0)
