@@ -184,6 +184,33 @@ TEST(Inertial, SampledBalanceClosesAndLogsInertialNumbers) {
         << "inertial fields are null in overdamped runs";
 }
 
+TEST(Inertial, SampleBalanceClosesAcrossALiveTimeStepEdit) {
+  // dt_factor halved halfway through a sampling interval: that sample's dE_kin/dt is the mean
+  // of each step's kinetic energy change over its own dt, like the powers beside it, so the
+  // whole balance still closes to rounding (over the new dt alone, the first half's kinetic
+  // energy change would count twice).
+  Scene sc = inertialScene(20.0, 0.5, 150, 1.0);
+  Simulation sim(sc);
+  sim.finishPreparation();
+  while (!sim.sampleDue()) sim.step();
+  sim.takeSample();
+  for (int64_t k = 0; k < sc.stepsPerSample() / 2; ++k) sim.step();
+  ASSERT_FALSE(sim.sampleDue());
+  Scene finer = sc;
+  finer.dt_factor = sc.dt_factor / 2;
+  sim.changeParameters(finer);
+  while (!sim.sampleDue()) sim.step();
+  const Sample& s = sim.takeSample();
+  const double scale = std::abs(s.P_ext) + std::abs(s.D_visc) + std::abs(s.D_normal) +
+                       std::abs(s.D_slid) + std::abs(s.D_roll) + std::abs(s.D_coll) +
+                       std::abs(s.dEkin_dt) + std::abs(s.D_int);
+  EXPECT_GT(std::abs(s.dEkin_dt), 1e-6 * scale) << "the kinetic energy must change";
+  EXPECT_NEAR(
+      (s.P_ext - s.D_visc - s.D_normal - s.D_slid - s.D_roll - s.D_coll - s.dEkin_dt - s.D_int) /
+          scale,
+      0.0, 1e-10);
+}
+
 TEST(Inertial, TinyStokesNumberFollowsTheOverdampedTrajectory) {
   // St = rho J = 5e-8: the implicit drag makes the step the overdamped one up to
   // m / (c_d dt) ~ 5e-6 and the dashpot ~ sqrt(m k_n) / c_d ~ 1e-3 of the contact force. Over

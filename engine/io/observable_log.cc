@@ -92,7 +92,7 @@ json observableDescriptions() {
       {"St", "Stokes number I^2 / J (null unless inertial)"},
       {"E_kin", "kinetic energy of the free disks, translation + rotation, lab frame"},
       {"E_kin_na", "kinetic energy relative to the affine flow V^a, omega^a"},
-      {"dEkin_dt", "change of E_kin over the interval / its duration"},
+      {"dEkin_dt", "interval mean of each step's E_kin change / its dt"},
       {"D_coll", "dissipation of the normal dashpots (restitution e) (interval mean)"},
       {"D_int",
        "the scheme's own term: inertial, the leapfrog's sum m dV^2 / (2 dt); "

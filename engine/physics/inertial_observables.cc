@@ -37,7 +37,7 @@ void measureInertial(const SampleInputs& in, const IntervalSums& iv, Sample& out
       kineticEnergy(s, in.density, in.friction, in.gammaDot, s.walls.yBottom, in.dt);
   out.E_kin = e.total;
   out.E_kin_na = e.nonAffine;
-  out.dEkin_dt = iv.kineticChange / (steps * in.sceneDt);
+  out.dEkin_dt = iv.kineticRate / steps;
   out.D_coll = iv.D_coll / steps;
   out.D_int = iv.D_int / steps;
   out.Dt_coll = out.D_coll / (out.Omega * out.p * in.gammaDot);

@@ -9,7 +9,7 @@
 
 namespace shearlab {
 
-void IntervalSums::add(const StepRecord& r) {
+void IntervalSums::add(const StepRecord& r, double stepDt) {
   ++steps;
   P_ext += r.P_ext;
   D_visc += r.D_visc;
@@ -20,7 +20,7 @@ void IntervalSums::add(const StepRecord& r) {
   gap += r.gap;
   D_coll += r.D_coll;
   D_int += r.D_int;
-  kineticChange += r.kineticChange;
+  kineticRate += r.kineticChange / stepDt;
 }
 
 namespace {

@@ -19,8 +19,10 @@ namespace shearlab {
 struct IntervalSums {
   int64_t steps = 0;
   double P_ext = 0, D_visc = 0, topX = 0, topY = 0, bottomX = 0, bottomY = 0, gap = 0;
-  double D_coll = 0, D_int = 0, kineticChange = 0;  // inertial mode
-  void add(const StepRecord& r);
+  // Inertial mode. kineticRate sums each step's kinetic energy change over its own dt, so the
+  // interval mean closes the balance like the powers do, even across a live edit of dt.
+  double D_coll = 0, D_int = 0, kineticRate = 0;
+  void add(const StepRecord& r, double stepDt);
 };
 
 struct Sample {
@@ -75,11 +77,8 @@ struct SampleInputs {
   double dt;
   double bulkMargin;
   bool preshear = false;
-  bool periodicY = false;  // Lees-Edwards: the bulk is the whole box, seam pairs via images
-  double density = 0;      // > 0: inertial mode (disk mass rho pi R^2)
-  // Inertial mode: the scene's dt, the length of each of the interval's steps (dt above is
-  // the last substep's where the adaptive step splits them).
-  double sceneDt = 0;
+  bool periodicY = false;     // Lees-Edwards: the bulk is the whole box, seam pairs via images
+  double density = 0;         // > 0: inertial mode (disk mass rho pi R^2)
   bool implicitStep = false;  // overdamped_implicit: D_int is the scheme's own term
 };
 

@@ -305,7 +305,7 @@ void Simulation::stepShear() {
     ++substeps_;
   }
   last_ = sum;
-  interval_.add(last_);
+  interval_.add(last_, dt);
   if (preshear && !inPreshear()) setTopWallDrag();  // the model's own wall from here on
   if (state_.step >= endStep_) phase_ = Phase::Done;
 }
@@ -400,7 +400,7 @@ const Sample& Simulation::takeSample() {
                   scene_.gammaDot(), lastDt_,     scene_.bulk_margin};
   in.preshear = state_.step <= preshearEndStep_ && preshearEndStep_ > 0;
   in.periodicY = leesEdwards();
-  if (scene_.inertial()) in.density = scene_.density, in.sceneDt = scene_.dt();
+  if (scene_.inertial()) in.density = scene_.density;
   in.implicitStep = scene_.implicit();
   const double previousStrain = samples_.empty() ? 0.0 : samples_.back().strain;
   samples_.push_back(measureSample(in, interval_, exact - contactsAtSample_));
@@ -552,8 +552,9 @@ namespace {
 // 2: Sample gained gamma_dot, Omega, D~, preshear; 3: rigid_*; 4: rigid_rotation; 5: the
 // inertial mode's Sample, StepRecord and IntervalSums fields
 // 6: the adaptive step's last substep (dt, weight, speed) and StepRecord::maxSpeed;
-// 7: StepRecord::maxMove
-constexpr uint32_t kStateFormat = 7;
+// 7: StepRecord::maxMove; 8: IntervalSums::kineticRate (was the energy change, over the
+// scene's current dt at the sample)
+constexpr uint32_t kStateFormat = 8;
 
 void putParticles(BinaryWriter& o, const Particles& p) {
   for (auto* a : {&p.x, &p.y, &p.R, &p.vx, &p.vy, &p.w, &p.theta, &p.fx, &p.fy, &p.tq}) o.put(*a);
