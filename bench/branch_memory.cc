@@ -5,7 +5,8 @@
 // exactly), or cycling through eight copies whose disks are jittered by `jitter` diameters
 // (1e-3: about Delta, so some contacts open or close and no pattern repeats within eight
 // passes). Args: N, jitter in 1e-4 D, threads (each thread's core then holds only its own
-// rows' pattern). See docs/benchmarks.md "Cost against system size".
+// rows' pattern), pass (0: the per-disk kernel, 1: the listed one, contacts.h PairPass). See
+// docs/benchmarks.md "Cost against system size".
 #include <benchmark/benchmark.h>
 
 #include <random>
@@ -21,6 +22,7 @@ void BM_ContactForces(benchmark::State& state) {
   const int64_t N = state.range(0);
   const double jitter = 1e-4 * static_cast<double>(state.range(1));
   const int threads = static_cast<int>(state.range(2));
+  const PairPass pairPass = state.range(3) == 0 ? PairPass::PerDisk : PairPass::Listed;
   auto sim = shearedState(N, 0.5, 1);
   State s = sim->state();
   NeighborList nl = sim->neighbors();
@@ -45,7 +47,7 @@ void BM_ContactForces(benchmark::State& state) {
     ThreadTeam::run(threads, [](int, int) {});  // the workers awake, as between steps
     state.ResumeTiming();
     ContactPower power;
-    computeContactForces(s, nl, law, sim->dt(), true, power, threads);
+    computeContactForces(s, nl, law, sim->dt(), true, power, threads, nullptr, pairPass);
     benchmark::DoNotOptimize(power);
   }
   state.counters["ns_per_grain"] =
@@ -53,8 +55,8 @@ void BM_ContactForces(benchmark::State& state) {
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_ContactForces)
-    ->ArgsProduct({{1000, 4000, 16000, 64000}, {0, 10}, {1, 2}})
-    ->ArgNames({"N", "jitter_1e-4", "threads"})
+    ->ArgsProduct({{1000, 4000, 16000, 32000, 64000}, {0, 10}, {1, 2}, {0, 1}})
+    ->ArgNames({"N", "jitter_1e-4", "threads", "pass"})
     ->UseRealTime()
     ->Unit(benchmark::kMicrosecond);
 

@@ -23,6 +23,7 @@ add_executable(shearlab_tests
   test_install.cc
   test_neighbors.cc
   test_outputs.cc
+  test_pair_passes.cc
   test_presets.cc
   test_rigidity.cc
   test_shipped_presets.cc

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "engine/physics/thread_team.h"
@@ -13,7 +15,7 @@ struct Kernel {
   const double *x, *y, *R, *vx, *vy, *w;
   double *fx, *fy, *tq;
   double *carryX, *carryY, *carryT;
-  const int32_t *start, *split;
+  const int32_t *start, *split, *owner;
   PairState* pairs;
   double* xi;
   double Lx, kn, kt, mu, dt;
@@ -21,117 +23,202 @@ struct Kernel {
   double shift, H, imageVx, imageVy;
 };
 
+// a if `pick`, else b, through integer masks: GCC turns a ternary on doubles into a jump.
+inline double select(bool pick, double a, double b) {
+  uint64_t ua, ub;
+  std::memcpy(&ua, &a, sizeof ua);
+  std::memcpy(&ub, &b, sizeof ub);
+  const uint64_t mask = -static_cast<uint64_t>(pick);
+  const uint64_t r = (ua & mask) | (ub & ~mask);
+  double out;
+  std::memcpy(&out, &r, sizeof out);
+  return out;
+}
+
+// The disk i of a pair, read once per disk by the per-disk kernel.
+struct Owner {
+  double x, y, R, vx, vy, spin;  // spin: R w (friction only)
+};
+
+// The force on j from i, f_N n + f_T t, and f_T (for the torques).
+struct PairForce {
+  double x, y, tangential;
+};
+
+// One pair's contact law, in the order of docs/physics.md: the stored contact's power and
+// spring update with the previous step's velocities (Lagged), then the new overlap, cap and
+// forces. Returns false when the pair does not touch (its history then erased). Branchless:
+// the sliding/rolling outcome (a coin toss in a large system) through arithmetic and
+// selects, for the listed kernel; the per-disk kernel branches, which a small system's
+// predictor learns (and which keeps its results those of earlier versions to the bit).
+template <bool Friction, bool Lagged, bool Branchless>
+__attribute__((always_inline)) inline bool pairLaw(const Kernel& K, int32_t k, const Owner& o,
+                                                   ContactPower& power, PairForce& f) {
+  PairState& pk = K.pairs[k];
+  const int32_t j = pk.partner;
+  const double Rj = K.R[j];
+  const double fnOld = pk.fn;
+  double xik = Friction && fnOld > 0 ? K.xi[k] : 0.0;  // new contacts start from zero
+  if (Lagged && fnOld > 0) {
+    double dvx = K.vx[j] - o.vx, dvy = K.vy[j] - o.vy;
+    if (pk.imageY) dvx += pk.imageY * K.imageVx, dvy += pk.imageY * K.imageVy;
+    const auto u = relativeVelocity(dvx, dvy, pk.nx, pk.ny, Friction ? Rj * K.w[j] + o.spin : 0.0);
+    power.normal -= u.normal * fnOld;
+    if (Friction) {
+      const double p = K.kt * xik * u.tangential;  // -u_T f_T with f_T = -k_t xi
+      if (Branchless) {
+        const double sliding = pk.sliding;  // 0 or 1: both products exact
+        power.sliding += p * sliding;
+        power.rolling += p * (1.0 - sliding);
+      } else if (pk.sliding) {
+        power.sliding += p;
+      } else {
+        power.rolling += p;
+      }
+      xik += u.tangential * K.dt;
+    }
+  }
+  double dx = K.x[j] - o.x;
+  double dy = K.y[j] - o.y;
+  if (pk.image) dx += pk.image * K.Lx;  // rare: only pairs across the periodic seam
+  if (pk.imageY) dx += pk.imageY * K.shift, dy += pk.imageY * K.H;  // Lees-Edwards seam
+  const double rc = o.R + Rj;
+  const double r2 = dx * dx + dy * dy;
+  if (r2 >= rc * rc) {
+    if (fnOld > 0) {  // separated: history erased (untouched pairs stay clean in cache)
+      pk.fn = 0;
+      if (Friction) K.xi[k] = 0, pk.sliding = 0;
+    }
+    return false;
+  }
+  const double dist = std::sqrt(r2);
+  const double inv = 1.0 / dist;
+  const double nxk = dx * inv, nyk = dy * inv;
+  const double fN = K.kn * (rc - dist);
+  double fT = 0;
+  if (Friction) {
+    const double spring = -K.kt * xik;
+    const double cap = K.mu * fN;
+    const bool slide = std::abs(spring) > cap;
+    if (Branchless) {
+      fT = std::min(std::max(spring, -cap), cap);
+      xik = select(slide, fT * (-1.0 / K.kt), xik);  // the division hoisted by the compiler
+    } else {
+      fT = spring;
+      if (slide) {
+        fT = std::copysign(cap, fT);
+        xik = -fT / K.kt;
+      }
+    }
+    K.xi[k] = xik;
+    pk.sliding = slide;
+  }
+  pk.fn = fN;
+  pk.nx = nxk;
+  pk.ny = nyk;
+  f = {fN * nxk - fT * nyk, fN * nyk + fT * nxk, fT};
+  return true;
+}
+
 // A cell row's pairs write the row's own forces (fx) and, for partners in the row above, that
 // row's carry arrays. No two rows write the same memory, so rows run in any order on any
 // number of threads, and every force is summed in the same order: results do not depend on
 // the thread count.
-//
-// Per pair, in the order of docs/physics.md: the stored contact's power and spring update with
-// the previous step's velocities (Lagged), then the new overlap, cap and forces. Everything
-// lives in local restrict pointers so that the compiler keeps them in registers.
+
+// The per-disk kernel: for each disk, its pairs in its own row, then those in the row above.
+// Whether a pair touches, and how many pairs a disk has, are branches that follow the contact
+// network; a branch predictor learns them up to ~10,000 pairs (docs/benchmarks.md "What the
+// jump is"), and then this kernel is the fastest.
 template <bool Friction, bool Lagged>
-void contactRow(const Kernel& K, int32_t begin, int32_t end, ContactPower& rowPower) {
-  const double* __restrict x = K.x;
-  const double* __restrict y = K.y;
-  const double* __restrict R = K.R;
-  const double* __restrict vx = K.vx;
-  const double* __restrict vy = K.vy;
-  const double* __restrict w = K.w;
+void perDiskRow(const Kernel K, int32_t begin, int32_t end, ContactPower& rowPower) {
+  ContactPower power;  // local: neighbouring rows' sums share cache lines
   double* __restrict fx = K.fx;
   double* __restrict fy = K.fy;
   double* __restrict tq = K.tq;
-  double* __restrict cx = K.carryX;
-  double* __restrict cy = K.carryY;
-  double* __restrict ct = K.carryT;
-  PairState* __restrict pairs = K.pairs;
-  double* __restrict xis = K.xi;
-  const double Lx = K.Lx, kn = K.kn, kt = K.kt, mu = K.mu, dt = K.dt;
-  const double shift = K.shift, H = K.H, imageVx = K.imageVx, imageVy = K.imageVy;
-  double pNormal = 0, pSliding = 0, pRolling = 0;  // local: neighbouring rows' sums share lines
-
   for (int32_t i = begin; i < end; ++i) {
     fx[i] = 0, fy[i] = 0;
     if (Friction) tq[i] = 0;
   }
   for (int32_t i = begin; i < end; ++i) {
-    const double xi0 = x[i], yi0 = y[i], Ri = R[i];
-    const double vxi = vx[i], vyi = vy[i];
-    const double spinI = Friction ? Ri * w[i] : 0.0;
+    const Owner o{K.x[i], K.y[i], K.R[i], K.vx[i], K.vy[i], Friction ? K.R[i] * K.w[i] : 0.0};
     double fxi = 0, fyi = 0, tqi = 0;
-    auto pairForce = [&](int32_t k, double* __restrict px, double* __restrict py,
-                         double* __restrict pt) {
-      PairState& pk = pairs[k];
-      const int32_t j = pk.partner;
-      const double Rj = R[j];
-      const double fnOld = pk.fn;
-      double xik = Friction && fnOld > 0 ? xis[k] : 0.0;  // new contacts start from zero
-      if (Lagged && fnOld > 0) {
-        double dvx = vx[j] - vxi, dvy = vy[j] - vyi;
-        if (pk.imageY) dvx += pk.imageY * imageVx, dvy += pk.imageY * imageVy;
-        const auto u = relativeVelocity(dvx, dvy, pk.nx, pk.ny, Friction ? Rj * w[j] + spinI : 0.0);
-        pNormal -= u.normal * fnOld;
-        if (Friction) {
-          const double p = kt * xik * u.tangential;  // -u_T f_T with f_T = -k_t xi
-          if (pk.sliding)
-            pSliding += p;
-          else
-            pRolling += p;
-          xik += u.tangential * dt;
-        }
-      }
-      double dx = x[j] - xi0;
-      double dy = y[j] - yi0;
-      if (pk.image) dx += pk.image * Lx;  // rare: only pairs across the periodic seam
-      if (pk.imageY) dx += pk.imageY * shift, dy += pk.imageY * H;  // Lees-Edwards seam
-      const double rc = Ri + Rj;
-      const double r2 = dx * dx + dy * dy;
-      if (r2 >= rc * rc) {
-        if (fnOld > 0) {  // separated: history erased (untouched pairs stay clean in cache)
-          pk.fn = 0;
-          if (Friction) xis[k] = 0, pk.sliding = 0;
-        }
-        return;
-      }
-      const double dist = std::sqrt(r2);
-      const double inv = 1.0 / dist;
-      const double nxk = dx * inv, nyk = dy * inv;
-      const double fN = kn * (rc - dist);
-      double fT = 0;
-      if (Friction) {
-        fT = -kt * xik;
-        const double cap = mu * fN;
-        const bool slide = std::abs(fT) > cap;
-        if (slide) {
-          fT = std::copysign(cap, fT);
-          xik = -fT / kt;
-        }
-        xis[k] = xik;
-        pk.sliding = slide;
-      }
-      pk.fn = fN;
-      pk.nx = nxk;
-      pk.ny = nyk;
-      const double Fx = fN * nxk - fT * nyk;  // force on j from i: f_N n + f_T t
-      const double Fy = fN * nyk + fT * nxk;
-      px[j] += Fx;
-      py[j] += Fy;
-      fxi -= Fx;
-      fyi -= Fy;
-      if (Friction) {
-        pt[j] -= Rj * fT;
-        tqi -= Ri * fT;
+    auto pairs = [&](int32_t from, int32_t to, double* __restrict px, double* __restrict py,
+                     double* __restrict pt) {
+      for (int32_t k = from; k < to; ++k) {
+        PairForce f;
+        if (!pairLaw<Friction, Lagged, false>(K, k, o, power, f)) continue;
+        const int32_t j = K.pairs[k].partner;
+        px[j] += f.x, py[j] += f.y;
+        fxi -= f.x, fyi -= f.y;
+        if (Friction) pt[j] -= K.R[j] * f.tangential, tqi -= o.R * f.tangential;
       }
     };
-    const int32_t mid = K.split[i], last = K.start[i + 1];
-    for (int32_t k = K.start[i]; k < mid; ++k) pairForce(k, fx, fy, tq);
-    for (int32_t k = mid; k < last; ++k) pairForce(k, cx, cy, ct);
+    pairs(K.start[i], K.split[i], fx, fy, tq);
+    pairs(K.split[i], K.start[i + 1], K.carryX, K.carryY, K.carryT);
     fx[i] += fxi;
     fy[i] += fyi;
     if (Friction) tq[i] += tqi;
   }
-  rowPower.normal = pNormal;
-  rowPower.sliding = pSliding;
-  rowPower.rolling = pRolling;
+  rowPower = power;
+}
+
+// Per thread, reused from row to row: the listed pairs.
+struct RowScratch {
+  std::vector<int32_t> listed;
+};
+
+// The listed kernel, for systems too large for the predictor to learn: two flat passes over
+// the row's pairs. The first, branch-free, lists the pairs that touch or did (the others have
+// nothing to do); the second runs the branchless contact law on those, where the outcome is
+// nearly always "in contact". Its sums run in another order (and its cap's stretch through a
+// product): the same forces to rounding, not to the bit, as the per-disk kernel.
+template <bool Friction, bool Lagged>
+void listedRow(const Kernel K, int32_t begin, int32_t end, ContactPower& rowPower,
+               RowScratch& scratch) {
+  ContactPower power;  // local: neighbouring rows' sums share cache lines
+  double* __restrict fx = K.fx;
+  double* __restrict fy = K.fy;
+  double* __restrict tq = K.tq;
+  const double* __restrict x = K.x;
+  const double* __restrict y = K.y;
+  const double* __restrict R = K.R;
+  const int32_t* __restrict owner = K.owner;
+  const PairState* __restrict pairs = K.pairs;
+  for (int32_t i = begin; i < end; ++i) {
+    fx[i] = 0, fy[i] = 0;
+    if (Friction) tq[i] = 0;
+  }
+  const int32_t first = K.start[begin], last = K.start[end];
+  if (scratch.listed.size() < static_cast<size_t>(last - first))
+    scratch.listed.resize(last - first);
+  int32_t* __restrict listed = scratch.listed.data();
+  int32_t n = 0;
+  for (int32_t k = first; k < last; ++k) {
+    const PairState& pk = pairs[k];
+    const int32_t i = owner[k], j = pk.partner;
+    // As pairLaw computes it (the image terms are exact zeros when absent).
+    const double dx = x[j] - x[i] + pk.image * K.Lx + pk.imageY * K.shift;
+    const double dy = y[j] - y[i] + pk.imageY * K.H;
+    const double rc = R[i] + R[j];
+    listed[n] = k;
+    n += static_cast<int32_t>((dx * dx + dy * dy < rc * rc) | (pk.fn > 0));
+  }
+  for (int32_t a = 0; a < n; ++a) {
+    const int32_t k = listed[a];
+    const int32_t i = owner[k];
+    const Owner o{x[i], y[i], R[i], K.vx[i], K.vy[i], Friction ? R[i] * K.w[i] : 0.0};
+    PairForce f;
+    if (!pairLaw<Friction, Lagged, true>(K, k, o, power, f)) continue;
+    const int32_t j = pairs[k].partner;
+    const bool carried = k >= K.split[i];  // j in the row above
+    double* __restrict px = carried ? K.carryX : fx;
+    double* __restrict py = carried ? K.carryY : fy;
+    double* __restrict pt = carried ? K.carryT : tq;
+    px[j] += f.x, py[j] += f.y;
+    fx[i] -= f.x, fy[i] -= f.y;
+    if (Friction) pt[j] -= R[j] * f.tangential, tq[i] -= R[i] * f.tangential;
+  }
+  rowPower = power;
 }
 
 template <bool Friction>
@@ -145,7 +232,7 @@ void gatherRow(const Kernel& K, int32_t begin, int32_t end) {
 
 template <bool Friction>
 void computeT(State& s, NeighborList& nl, const ContactLaw& law, double dt, bool previousValid,
-              ContactPower& previous, int threads, const RowReady* rowReady) {
+              ContactPower& previous, int threads, const RowReady* rowReady, PairPass pass) {
   Particles& p = s.p;
   const size_t n = p.size();
   if (nl.carryX.size() != n) {  // e.g. restored from a checkpoint
@@ -153,6 +240,10 @@ void computeT(State& s, NeighborList& nl, const ContactLaw& law, double dt, bool
     nl.carryY.assign(n, 0.0);
     nl.carryT.assign(n, 0.0);
   }
+  if (pass == PairPass::Automatic)
+    pass = nl.pairCount() < kListedPassPairs ? PairPass::PerDisk : PairPass::Listed;
+  if (pass == PairPass::Listed && nl.owner.size() != nl.pairs.size())
+    nl.setOwners();  // a list restored from a checkpoint carries none
   const Kernel K{p.x.data(),
                  p.y.data(),
                  p.R.data(),
@@ -167,6 +258,7 @@ void computeT(State& s, NeighborList& nl, const ContactLaw& law, double dt, bool
                  nl.carryT.data(),
                  nl.start.data(),
                  nl.split.data(),
+                 nl.owner.data(),
                  nl.pairs.data(),
                  Friction ? nl.xi.data() : nullptr,
                  s.Lx,
@@ -189,11 +281,16 @@ void computeT(State& s, NeighborList& nl, const ContactLaw& law, double dt, bool
   // the same thread did the row below, the chunk's first row after the barrier. A row's
   // positions and velocities are read by its own pairs and the row below's only (a
   // Lees-Edwards top row's pairs read row 0, the first of a chunk), so a gathered row is ready.
-  auto rowFn = previousValid ? contactRow<Friction, true> : contactRow<Friction, false>;
+  const auto perDisk = previousValid ? perDiskRow<Friction, true> : perDiskRow<Friction, false>;
+  const auto listed = previousValid ? listedRow<Friction, true> : listedRow<Friction, false>;
   ThreadTeam::run(threads, [&](int t, int T) {
+    thread_local RowScratch scratch;
     const auto [first, last] = rowShare(rows, t, T);
     for (int r = first; r < last; ++r) {
-      rowFn(K, nl.rowStart[r], nl.rowStart[r + 1], rowPower[r]);
+      if (pass == PairPass::Listed)
+        listed(K, nl.rowStart[r], nl.rowStart[r + 1], rowPower[r], scratch);
+      else
+        perDisk(K, nl.rowStart[r], nl.rowStart[r + 1], rowPower[r]);
       if (r == first) continue;
       gatherRow<Friction>(K, nl.rowStart[r], nl.rowStart[r + 1]);
       if (rowReady) (*rowReady)(r);
@@ -211,11 +308,11 @@ void computeT(State& s, NeighborList& nl, const ContactLaw& law, double dt, bool
 
 void computeContactForces(State& s, NeighborList& nl, const ContactLaw& law, double dt,
                           bool previousValid, ContactPower& previous, int threads,
-                          const RowReady* rowReady) {
+                          const RowReady* rowReady, PairPass pass) {
   if (law.friction())
-    computeT<true>(s, nl, law, dt, previousValid, previous, threads, rowReady);
+    computeT<true>(s, nl, law, dt, previousValid, previous, threads, rowReady, pass);
   else
-    computeT<false>(s, nl, law, dt, previousValid, previous, threads, rowReady);
+    computeT<false>(s, nl, law, dt, previousValid, previous, threads, rowReady, pass);
 }
 
 ContactPower storedContactPower(const State& s, const NeighborList& nl, const ContactLaw& law) {

@@ -73,9 +73,16 @@ using RowReady = std::function<void(int row)>;
 inline ThreadTeam::Share rowShare(int rows, int t, int T) {
   return ThreadTeam::share(rows, T - 1 - t, T);
 }
+// How the pass walks the pairs (contacts.cc): disk by disk, fastest while the branch
+// predictor learns which pairs touch (up to ~10,000 pairs), or listing the touching pairs
+// first, branch-free, beyond. Both give the same forces to rounding; the choice depends on
+// the pair count only, never on the thread count. Automatic chooses; tests and benchmarks
+// may force one.
+enum class PairPass { Automatic, PerDisk, Listed };
+inline constexpr size_t kListedPassPairs = 60000;
 void computeContactForces(State& s, NeighborList& nl, const ContactLaw& law, double dt,
                           bool previousValid, ContactPower& previous, int threads,
-                          const RowReady* rowReady = nullptr);
+                          const RowReady* rowReady = nullptr, PairPass pass = PairPass::Automatic);
 
 // Power of the contacts as stored (the last step) with the current velocities: the same
 // numbers the next force pass will add to `previous`.

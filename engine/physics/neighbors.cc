@@ -8,6 +8,13 @@
 
 namespace shearlab {
 
+void NeighborList::setOwners() {
+  reserveWithSlack(owner, pairs.size());
+  owner.resize(pairs.size());
+  for (size_t i = 0; i + 1 < start.size(); ++i)
+    std::fill(owner.begin() + start[i], owner.begin() + start[i + 1], static_cast<int32_t>(i));
+}
+
 bool NeighborList::stale(double maxDisp2, double gammaDot, double time) const {
   if (start.empty()) return true;
   // A pair outside the list was farther than r_c + skin; to touch now its relative
@@ -126,6 +133,7 @@ void NeighborList::rebuild(State& s, double skinWidth, bool friction) {
   start[n] = static_cast<int32_t>(pairs.size());
   for (size_t i = 0; i < n; ++i)
     if (split[i] < 0) split[i] = start[i + 1];  // top row: no row above
+  setOwners();
   for (auto* a : {&carryX, &carryY, &carryT, &x0, &y0}) reserveWithSlack(*a, n);
   carryX.assign(n, 0.0);
   carryY.assign(n, 0.0);

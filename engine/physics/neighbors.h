@@ -33,6 +33,7 @@ class NeighborList {
   std::vector<int32_t> start;
   std::vector<int32_t> split;
   std::vector<PairState> pairs;
+  std::vector<int32_t> owner;     // i of each pair: the force pass runs over pairs, not disks
   std::vector<double> xi;         // tangential spring along t = (-ny, nx) per pair; friction only
   std::vector<int32_t> rowStart;  // particles of cell row r are [rowStart[r], rowStart[r+1])
   // Forces that row r's pairs exert on row r+1, kept apart so that no two rows write the same
@@ -57,6 +58,8 @@ class NeighborList {
   // maxDisp2: largest squared non-affine displacement since the build (see integrators).
   bool stale(double maxDisp2, double gammaDot, double time) const;
   size_t pairCount() const { return pairs.size(); }
+  // Fills `owner` from `start` (after a build, or a list restored from a checkpoint).
+  void setOwners();
   size_t rows() const { return rowStart.empty() ? 0 : rowStart.size() - 1; }
 
  private:

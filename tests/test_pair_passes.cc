@@ -1,0 +1,128 @@
+// The force pass's two ways through the pairs (contacts.h PairPass): the per-disk kernel and
+// the listed one, which lists the touching pairs branch-free first, give the same forces,
+// torques, contact states and powers to rounding, on walls and in a Lees-Edwards box, with and
+// without friction, while contacts form and open; the listed one is thread-count invariant
+// to the bit; the automatic choice follows the pair count only.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include "test_support.h"
+
+namespace shearlab {
+namespace {
+
+// A sheared packing whose disks then moved by ~Delta at random, so that in the pass some
+// stored contacts open and some pairs touch for the first time.
+struct Jittered {
+  State state;
+  NeighborList neighbors;
+  ContactLaw law;
+  double dt;
+};
+Jittered jitteredState(double mu, BoundaryKind boundary) {
+  Scene sc = testing::quickScene(400, mu, 0.01, 0.3);
+  sc.boundary = boundary;
+  Simulation sim(sc);
+  sim.finishPreparation();
+  sim.advance(300);
+  Jittered j{sim.state(), sim.neighbors(), sim.contactLaw(), sim.dt()};
+  std::mt19937 rng(3);
+  std::normal_distribution<double> gauss(0.0, 2e-3);
+  for (size_t i = 0; i < j.state.p.size(); ++i)
+    if (j.state.p.isFree(i)) j.state.p.x[i] += gauss(rng), j.state.p.y[i] += gauss(rng);
+  return j;
+}
+
+double largest(const std::vector<double>& v) {
+  double m = 0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+
+void expectClose(const std::vector<double>& a, const std::vector<double>& b, const char* what) {
+  ASSERT_EQ(a.size(), b.size());
+  const double scale = std::max(largest(a), 1e-300);
+  double worst = 0;
+  for (size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
+  EXPECT_LT(worst / scale, 1e-12) << what;
+}
+
+TEST(PairPasses, ListedKernelGivesThePerDiskForcesToRounding) {
+  for (BoundaryKind boundary : {BoundaryKind::Walls, BoundaryKind::LeesEdwards})
+    for (double mu : {0.5, 0.0}) {
+      SCOPED_TRACE(::testing::Message() << "mu_p " << mu << " boundary " << int(boundary));
+      const Jittered start = jitteredState(mu, boundary);
+      Jittered a = start, b = start;
+      ContactPower pa, pb;
+      computeContactForces(a.state, a.neighbors, a.law, a.dt, true, pa, 1, nullptr,
+                           PairPass::PerDisk);
+      computeContactForces(b.state, b.neighbors, b.law, b.dt, true, pb, 1, nullptr,
+                           PairPass::Listed);
+      expectClose(a.state.p.fx, b.state.p.fx, "fx");
+      expectClose(a.state.p.fy, b.state.p.fy, "fy");
+      if (mu > 0) expectClose(a.state.p.tq, b.state.p.tq, "torque");
+      const double scale = std::abs(pa.normal) + std::abs(pa.sliding) + std::abs(pa.rolling);
+      EXPECT_NEAR(pa.normal, pb.normal, 1e-12 * scale);
+      EXPECT_NEAR(pa.sliding, pb.sliding, 1e-12 * scale);
+      EXPECT_NEAR(pa.rolling, pb.rolling, 1e-12 * scale);
+      int opened = 0, formed = 0, sliding = 0;
+      const auto& before = start.neighbors.pairs;
+      const auto& pairsA = a.neighbors.pairs;
+      const auto& pairsB = b.neighbors.pairs;
+      for (size_t k = 0; k < pairsA.size(); ++k) {
+        ASSERT_EQ(pairsA[k].fn > 0, pairsB[k].fn > 0) << "pair " << k;
+        EXPECT_NEAR(pairsA[k].fn, pairsB[k].fn, 1e-12 * std::abs(pairsA[k].fn));
+        if (mu > 0) {
+          EXPECT_EQ(pairsA[k].sliding, pairsB[k].sliding) << "pair " << k;
+          EXPECT_NEAR(a.neighbors.xi[k], b.neighbors.xi[k], 1e-12 * largest(a.neighbors.xi));
+        }
+        opened += before[k].fn > 0 && pairsA[k].fn == 0;
+        formed += before[k].fn == 0 && pairsA[k].fn > 0;
+        sliding += pairsA[k].sliding;
+      }
+      EXPECT_GT(opened, 0) << "some stored contacts must open in the pass";
+      EXPECT_GT(formed, 0) << "some pairs must touch for the first time";
+      if (mu > 0) {
+        EXPECT_GT(sliding, 0);
+      }
+    }
+}
+
+TEST(PairPasses, ListedKernelIsThreadCountInvariantToTheBit) {
+  const Jittered start = jitteredState(0.5, BoundaryKind::Walls);
+  Jittered one = start, two = start;
+  ContactPower p1, p2;
+  computeContactForces(one.state, one.neighbors, one.law, one.dt, true, p1, 1, nullptr,
+                       PairPass::Listed);
+  computeContactForces(two.state, two.neighbors, two.law, two.dt, true, p2, 2, nullptr,
+                       PairPass::Listed);
+  EXPECT_EQ(one.state.p.fx, two.state.p.fx);
+  EXPECT_EQ(one.state.p.fy, two.state.p.fy);
+  EXPECT_EQ(one.state.p.tq, two.state.p.tq);
+  EXPECT_EQ(one.neighbors.xi, two.neighbors.xi);
+  EXPECT_EQ(p1.normal, p2.normal);
+  EXPECT_EQ(p1.sliding, p2.sliding);
+  EXPECT_EQ(p1.rolling, p2.rolling);
+}
+
+TEST(PairPasses, AutomaticChoiceFollowsThePairCountOnly) {
+  // Below kListedPassPairs the per-disk kernel runs: the bits are its own, at any thread count.
+  Jittered start = jitteredState(0.5, BoundaryKind::Walls);
+  ASSERT_LT(start.neighbors.pairCount(), kListedPassPairs);
+  for (int threads : {1, 2}) {
+    Jittered automatic = start, perDisk = start;
+    ContactPower pa, pp;
+    computeContactForces(automatic.state, automatic.neighbors, automatic.law, automatic.dt, true,
+                         pa, threads);
+    computeContactForces(perDisk.state, perDisk.neighbors, perDisk.law, perDisk.dt, true, pp, 1,
+                         nullptr, PairPass::PerDisk);
+    EXPECT_EQ(automatic.state.p.fx, perDisk.state.p.fx) << threads << " threads";
+    EXPECT_EQ(automatic.state.p.tq, perDisk.state.p.tq) << threads << " threads";
+  }
+}
+
+}  // namespace
+}  // namespace shearlab
