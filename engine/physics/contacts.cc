@@ -40,9 +40,12 @@ struct Owner {
   double x, y, R, vx, vy, spin;  // spin: R w (friction only)
 };
 
-// The force on j from i, f_N n + f_T t, and f_T (for the torques).
+// The force on j from i, f_N n + f_T t, and f_T (for the torques); j and R_j, already in
+// registers (the kernels' stores may alias the arrays, so they would be loaded again).
 struct PairForce {
   double x, y, tangential;
+  int32_t partner;
+  double partnerR;
 };
 
 // One pair's contact law, in the order of docs/physics.md: the stored contact's power and
@@ -54,15 +57,21 @@ struct PairForce {
 template <bool Friction, bool Lagged, bool Branchless>
 __attribute__((always_inline)) inline bool pairLaw(const Kernel& K, int32_t k, const Owner& o,
                                                    ContactPower& power, PairForce& f) {
-  PairState& pk = K.pairs[k];
+  PairState& __restrict pk = K.pairs[k];
+  const double* __restrict x = K.x;
+  const double* __restrict y = K.y;
+  const double* __restrict vx = K.vx;
+  const double* __restrict vy = K.vy;
+  const double* __restrict w = K.w;
+  double* __restrict xis = K.xi;
   const int32_t j = pk.partner;
   const double Rj = K.R[j];
   const double fnOld = pk.fn;
-  double xik = Friction && fnOld > 0 ? K.xi[k] : 0.0;  // new contacts start from zero
+  double xik = Friction && fnOld > 0 ? xis[k] : 0.0;  // new contacts start from zero
   if (Lagged && fnOld > 0) {
-    double dvx = K.vx[j] - o.vx, dvy = K.vy[j] - o.vy;
+    double dvx = vx[j] - o.vx, dvy = vy[j] - o.vy;
     if (pk.imageY) dvx += pk.imageY * K.imageVx, dvy += pk.imageY * K.imageVy;
-    const auto u = relativeVelocity(dvx, dvy, pk.nx, pk.ny, Friction ? Rj * K.w[j] + o.spin : 0.0);
+    const auto u = relativeVelocity(dvx, dvy, pk.nx, pk.ny, Friction ? Rj * w[j] + o.spin : 0.0);
     power.normal -= u.normal * fnOld;
     if (Friction) {
       const double p = K.kt * xik * u.tangential;  // -u_T f_T with f_T = -k_t xi
@@ -78,8 +87,8 @@ __attribute__((always_inline)) inline bool pairLaw(const Kernel& K, int32_t k, c
       xik += u.tangential * K.dt;
     }
   }
-  double dx = K.x[j] - o.x;
-  double dy = K.y[j] - o.y;
+  double dx = x[j] - o.x;
+  double dy = y[j] - o.y;
   if (pk.image) dx += pk.image * K.Lx;  // rare: only pairs across the periodic seam
   if (pk.imageY) dx += pk.imageY * K.shift, dy += pk.imageY * K.H;  // Lees-Edwards seam
   const double rc = o.R + Rj;
@@ -87,7 +96,7 @@ __attribute__((always_inline)) inline bool pairLaw(const Kernel& K, int32_t k, c
   if (r2 >= rc * rc) {
     if (fnOld > 0) {  // separated: history erased (untouched pairs stay clean in cache)
       pk.fn = 0;
-      if (Friction) K.xi[k] = 0, pk.sliding = 0;
+      if (Friction) xis[k] = 0, pk.sliding = 0;
     }
     return false;
   }
@@ -110,13 +119,13 @@ __attribute__((always_inline)) inline bool pairLaw(const Kernel& K, int32_t k, c
         xik = -fT / K.kt;
       }
     }
-    K.xi[k] = xik;
+    xis[k] = xik;
     pk.sliding = slide;
   }
   pk.fn = fN;
   pk.nx = nxk;
   pk.ny = nyk;
-  f = {fN * nxk - fT * nyk, fN * nyk + fT * nxk, fT};
+  f = {fN * nxk - fT * nyk, fN * nyk + fT * nxk, fT, j, Rj};
   return true;
 }
 
@@ -147,10 +156,10 @@ void perDiskRow(const Kernel K, int32_t begin, int32_t end, ContactPower& rowPow
       for (int32_t k = from; k < to; ++k) {
         PairForce f;
         if (!pairLaw<Friction, Lagged, false>(K, k, o, power, f)) continue;
-        const int32_t j = K.pairs[k].partner;
+        const int32_t j = f.partner;
         px[j] += f.x, py[j] += f.y;
         fxi -= f.x, fyi -= f.y;
-        if (Friction) pt[j] -= K.R[j] * f.tangential, tqi -= o.R * f.tangential;
+        if (Friction) pt[j] -= f.partnerR * f.tangential, tqi -= o.R * f.tangential;
       }
     };
     pairs(K.start[i], K.split[i], fx, fy, tq);
@@ -209,14 +218,14 @@ void listedRow(const Kernel K, int32_t begin, int32_t end, ContactPower& rowPowe
     const Owner o{x[i], y[i], R[i], K.vx[i], K.vy[i], Friction ? R[i] * K.w[i] : 0.0};
     PairForce f;
     if (!pairLaw<Friction, Lagged, true>(K, k, o, power, f)) continue;
-    const int32_t j = pairs[k].partner;
+    const int32_t j = f.partner;
     const bool carried = k >= K.split[i];  // j in the row above
     double* __restrict px = carried ? K.carryX : fx;
     double* __restrict py = carried ? K.carryY : fy;
     double* __restrict pt = carried ? K.carryT : tq;
     px[j] += f.x, py[j] += f.y;
     fx[i] -= f.x, fy[i] -= f.y;
-    if (Friction) pt[j] -= R[j] * f.tangential, tq[i] -= R[i] * f.tangential;
+    if (Friction) pt[j] -= f.partnerR * f.tangential, tq[i] -= o.R * f.tangential;
   }
   rowPower = power;
 }
