@@ -36,6 +36,12 @@ Jittered jitteredState(double mu, BoundaryKind boundary) {
   return j;
 }
 
+ContactPower forcePass(Jittered& j, PairPass pass, int threads = 1) {
+  ContactPower power;
+  computeContactForces(j.state, j.neighbors, j.law, j.dt, true, power, threads, nullptr, pass);
+  return power;
+}
+
 double largest(const std::vector<double>& v) {
   double m = 0;
   for (double x : v) m = std::max(m, std::abs(x));
@@ -56,11 +62,8 @@ TEST(PairPasses, ListedKernelGivesThePerDiskForcesToRounding) {
       SCOPED_TRACE(::testing::Message() << "mu_p " << mu << " boundary " << int(boundary));
       const Jittered start = jitteredState(mu, boundary);
       Jittered a = start, b = start;
-      ContactPower pa, pb;
-      computeContactForces(a.state, a.neighbors, a.law, a.dt, true, pa, 1, nullptr,
-                           PairPass::PerDisk);
-      computeContactForces(b.state, b.neighbors, b.law, b.dt, true, pb, 1, nullptr,
-                           PairPass::Listed);
+      const ContactPower pa = forcePass(a, PairPass::PerDisk);
+      const ContactPower pb = forcePass(b, PairPass::Listed);
       expectClose(a.state.p.fx, b.state.p.fx, "fx");
       expectClose(a.state.p.fy, b.state.p.fy, "fy");
       if (mu > 0) expectClose(a.state.p.tq, b.state.p.tq, "torque");
@@ -94,11 +97,8 @@ TEST(PairPasses, ListedKernelGivesThePerDiskForcesToRounding) {
 TEST(PairPasses, ListedKernelIsThreadCountInvariantToTheBit) {
   const Jittered start = jitteredState(0.5, BoundaryKind::Walls);
   Jittered one = start, two = start;
-  ContactPower p1, p2;
-  computeContactForces(one.state, one.neighbors, one.law, one.dt, true, p1, 1, nullptr,
-                       PairPass::Listed);
-  computeContactForces(two.state, two.neighbors, two.law, two.dt, true, p2, 2, nullptr,
-                       PairPass::Listed);
+  const ContactPower p1 = forcePass(one, PairPass::Listed, 1);
+  const ContactPower p2 = forcePass(two, PairPass::Listed, 2);
   EXPECT_EQ(one.state.p.fx, two.state.p.fx);
   EXPECT_EQ(one.state.p.fy, two.state.p.fy);
   EXPECT_EQ(one.state.p.tq, two.state.p.tq);
@@ -114,11 +114,8 @@ TEST(PairPasses, AutomaticChoiceFollowsThePairCountOnly) {
   ASSERT_LT(start.neighbors.pairCount(), kListedPassPairs);
   for (int threads : {1, 2}) {
     Jittered automatic = start, perDisk = start;
-    ContactPower pa, pp;
-    computeContactForces(automatic.state, automatic.neighbors, automatic.law, automatic.dt, true,
-                         pa, threads);
-    computeContactForces(perDisk.state, perDisk.neighbors, perDisk.law, perDisk.dt, true, pp, 1,
-                         nullptr, PairPass::PerDisk);
+    forcePass(automatic, PairPass::Automatic, threads);
+    forcePass(perDisk, PairPass::PerDisk);
     EXPECT_EQ(automatic.state.p.fx, perDisk.state.p.fx) << threads << " threads";
     EXPECT_EQ(automatic.state.p.tq, perDisk.state.p.tq) << threads << " threads";
   }
