@@ -2,7 +2,7 @@
 // the listed one, which lists the touching pairs branch-free first, give the same forces,
 // torques, contact states and powers to rounding, on walls and in a Lees-Edwards box, with and
 // without friction, while contacts form and open; the listed one is thread-count invariant
-// to the bit; the automatic choice follows the pair count only.
+// to the bit; both sum the contact virial; the automatic choice follows the pair count only.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -94,6 +94,40 @@ TEST(PairPasses, ListedKernelGivesThePerDiskForcesToRounding) {
     }
 }
 
+// sum over touching pairs of r_y F, with r = (R_i + R_j - h) n from the stored contact (the
+// Lees-Edwards box's former pass of its own).
+std::pair<double, double> storedVirial(const Jittered& j) {
+  const NeighborList& nl = j.neighbors;
+  const Particles& p = j.state.p;
+  double vx = 0, vy = 0;
+  for (size_t i = 0; i + 1 < nl.start.size(); ++i)
+    for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
+      const PairState& pk = nl.pairs[k];
+      if (pk.fn <= 0) continue;
+      const double fT = nl.xi.empty() ? 0.0 : -j.law.kt * nl.xi[k];
+      const double ry = (p.R[i] + p.R[pk.partner] - pk.fn / j.law.kn) * pk.ny;
+      vx += ry * (pk.fn * pk.nx - fT * pk.ny);
+      vy += ry * (pk.fn * pk.ny + fT * pk.nx);
+    }
+  return {vx, vy};
+}
+
+TEST(PairPasses, BothKernelsSumTheContactVirial) {
+  // The pass's virial against the pairs' stored contacts, through the seam's images too.
+  for (BoundaryKind boundary : {BoundaryKind::Walls, BoundaryKind::LeesEdwards})
+    for (PairPass pass : {PairPass::PerDisk, PairPass::Listed}) {
+      SCOPED_TRACE(::testing::Message() << "boundary " << int(boundary) << " pass " << int(pass));
+      Jittered j = jitteredState(0.5, boundary);
+      j.neighbors.virialX = j.neighbors.virialY = NAN;
+      forcePass(j, pass);
+      const auto [vx, vy] = storedVirial(j);
+      const double scale = std::abs(vx) + std::abs(vy);
+      ASSERT_GT(std::abs(vy), 0.0);
+      EXPECT_NEAR(j.neighbors.virialX, vx, 1e-12 * scale);
+      EXPECT_NEAR(j.neighbors.virialY, vy, 1e-12 * scale);
+    }
+}
+
 TEST(PairPasses, ListedKernelIsThreadCountInvariantToTheBit) {
   const Jittered start = jitteredState(0.5, BoundaryKind::Walls);
   Jittered one = start, two = start;
@@ -106,6 +140,8 @@ TEST(PairPasses, ListedKernelIsThreadCountInvariantToTheBit) {
   EXPECT_EQ(p1.normal, p2.normal);
   EXPECT_EQ(p1.sliding, p2.sliding);
   EXPECT_EQ(p1.rolling, p2.rolling);
+  EXPECT_EQ(one.neighbors.virialX, two.neighbors.virialX);
+  EXPECT_EQ(one.neighbors.virialY, two.neighbors.virialY);
 }
 
 TEST(PairPasses, AutomaticChoiceFollowsThePairCountOnly) {

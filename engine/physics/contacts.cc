@@ -46,6 +46,14 @@ struct PairForce {
   double x, y, tangential;
   int32_t partner;
   double partnerR;
+  double separationY;  // y_j - y_i through the pair's image: its lever arm in the virial
+};
+
+// What a row's pairs add up besides the forces (local to its kernel: neighbouring rows' sums
+// share cache lines).
+struct RowSums {
+  ContactPower power;
+  double virialX = 0, virialY = 0;  // sum of r_y F over the row's contacts
 };
 
 // One pair's contact law, in the order of docs/physics.md: the stored contact's power and
@@ -56,7 +64,7 @@ struct PairForce {
 // predictor learns (and which keeps its results those of earlier versions to the bit).
 template <bool Friction, bool Lagged, bool Branchless>
 __attribute__((always_inline)) inline bool pairLaw(const Kernel& K, int32_t k, const Owner& o,
-                                                   ContactPower& power, PairForce& f) {
+                                                   RowSums& sums, PairForce& f) {
   PairState& __restrict pk = K.pairs[k];
   const double* __restrict x = K.x;
   const double* __restrict y = K.y;
@@ -72,17 +80,17 @@ __attribute__((always_inline)) inline bool pairLaw(const Kernel& K, int32_t k, c
     double dvx = vx[j] - o.vx, dvy = vy[j] - o.vy;
     if (pk.imageY) dvx += pk.imageY * K.imageVx, dvy += pk.imageY * K.imageVy;
     const auto u = relativeVelocity(dvx, dvy, pk.nx, pk.ny, Friction ? Rj * w[j] + o.spin : 0.0);
-    power.normal -= u.normal * fnOld;
+    sums.power.normal -= u.normal * fnOld;
     if (Friction) {
       const double p = K.kt * xik * u.tangential;  // -u_T f_T with f_T = -k_t xi
       if (Branchless) {
         const double sliding = pk.sliding;  // 0 or 1: both products exact
-        power.sliding += p * sliding;
-        power.rolling += p * (1.0 - sliding);
+        sums.power.sliding += p * sliding;
+        sums.power.rolling += p * (1.0 - sliding);
       } else if (pk.sliding) {
-        power.sliding += p;
+        sums.power.sliding += p;
       } else {
-        power.rolling += p;
+        sums.power.rolling += p;
       }
       xik += u.tangential * K.dt;
     }
@@ -125,7 +133,7 @@ __attribute__((always_inline)) inline bool pairLaw(const Kernel& K, int32_t k, c
   pk.fn = fN;
   pk.nx = nxk;
   pk.ny = nyk;
-  f = {fN * nxk - fT * nyk, fN * nyk + fT * nxk, fT, j, Rj};
+  f = {fN * nxk - fT * nyk, fN * nyk + fT * nxk, fT, j, Rj, dy};
   return true;
 }
 
@@ -139,8 +147,8 @@ __attribute__((always_inline)) inline bool pairLaw(const Kernel& K, int32_t k, c
 // network; a branch predictor learns them up to ~10,000 pairs (docs/benchmarks.md "What the
 // jump is"), and then this kernel is the fastest.
 template <bool Friction, bool Lagged>
-void perDiskRow(const Kernel K, int32_t begin, int32_t end, ContactPower& rowPower) {
-  ContactPower power;  // local: neighbouring rows' sums share cache lines
+void perDiskRow(const Kernel K, int32_t begin, int32_t end, RowSums& rowSums) {
+  RowSums sums;
   double* __restrict fx = K.fx;
   double* __restrict fy = K.fy;
   double* __restrict tq = K.tq;
@@ -155,10 +163,11 @@ void perDiskRow(const Kernel K, int32_t begin, int32_t end, ContactPower& rowPow
                      double* __restrict pt) {
       for (int32_t k = from; k < to; ++k) {
         PairForce f;
-        if (!pairLaw<Friction, Lagged, false>(K, k, o, power, f)) continue;
+        if (!pairLaw<Friction, Lagged, false>(K, k, o, sums, f)) continue;
         const int32_t j = f.partner;
         px[j] += f.x, py[j] += f.y;
         fxi -= f.x, fyi -= f.y;
+        sums.virialX += f.separationY * f.x, sums.virialY += f.separationY * f.y;
         if (Friction) pt[j] -= f.partnerR * f.tangential, tqi -= o.R * f.tangential;
       }
     };
@@ -168,7 +177,7 @@ void perDiskRow(const Kernel K, int32_t begin, int32_t end, ContactPower& rowPow
     fy[i] += fyi;
     if (Friction) tq[i] += tqi;
   }
-  rowPower = power;
+  rowSums = sums;
 }
 
 // Per thread, reused from row to row: the listed pairs.
@@ -182,9 +191,8 @@ struct RowScratch {
 // nearly always "in contact". Its sums run in another order (and its cap's stretch through a
 // product): the same forces to rounding, not to the bit, as the per-disk kernel.
 template <bool Friction, bool Lagged>
-void listedRow(const Kernel K, int32_t begin, int32_t end, ContactPower& rowPower,
-               RowScratch& scratch) {
-  ContactPower power;  // local: neighbouring rows' sums share cache lines
+void listedRow(const Kernel K, int32_t begin, int32_t end, RowSums& rowSums, RowScratch& scratch) {
+  RowSums sums;
   double* __restrict fx = K.fx;
   double* __restrict fy = K.fy;
   double* __restrict tq = K.tq;
@@ -217,7 +225,7 @@ void listedRow(const Kernel K, int32_t begin, int32_t end, ContactPower& rowPowe
     const int32_t i = owner[k];
     const Owner o{x[i], y[i], R[i], K.vx[i], K.vy[i], Friction ? R[i] * K.w[i] : 0.0};
     PairForce f;
-    if (!pairLaw<Friction, Lagged, true>(K, k, o, power, f)) continue;
+    if (!pairLaw<Friction, Lagged, true>(K, k, o, sums, f)) continue;
     const int32_t j = f.partner;
     const bool carried = k >= K.split[i];  // j in the row above
     double* __restrict px = carried ? K.carryX : fx;
@@ -225,9 +233,10 @@ void listedRow(const Kernel K, int32_t begin, int32_t end, ContactPower& rowPowe
     double* __restrict pt = carried ? K.carryT : tq;
     px[j] += f.x, py[j] += f.y;
     fx[i] -= f.x, fy[i] -= f.y;
+    sums.virialX += f.separationY * f.x, sums.virialY += f.separationY * f.y;
     if (Friction) pt[j] -= f.partnerR * f.tangential, tq[i] -= o.R * f.tangential;
   }
-  rowPower = power;
+  rowSums = sums;
 }
 
 template <bool Friction>
@@ -282,9 +291,9 @@ void computeT(State& s, NeighborList& nl, const ContactLaw& law, double dt, bool
   const int rows = static_cast<int>(nl.rows());
   // Reused from step to step. A local reference: a lambda would see each thread's own copy
   // of the thread_local itself.
-  thread_local std::vector<ContactPower> reused;
-  std::vector<ContactPower>& rowPower = reused;
-  rowPower.assign(rows, ContactPower{});
+  thread_local std::vector<RowSums> reused;
+  std::vector<RowSums>& rowSums = reused;
+  rowSums.assign(rows, RowSums{});
   // Each thread takes a contiguous chunk of rows. A row's forces are complete once its own
   // pairs and those of the row below are done: gather it at once (while it is in cache) when
   // the same thread did the row below, the chunk's first row after the barrier. A row's
@@ -297,9 +306,9 @@ void computeT(State& s, NeighborList& nl, const ContactLaw& law, double dt, bool
     const auto [first, last] = rowShare(rows, t, T);
     for (int r = first; r < last; ++r) {
       if (pass == PairPass::Listed)
-        listed(K, nl.rowStart[r], nl.rowStart[r + 1], rowPower[r], scratch);
+        listed(K, nl.rowStart[r], nl.rowStart[r + 1], rowSums[r], scratch);
       else
-        perDisk(K, nl.rowStart[r], nl.rowStart[r + 1], rowPower[r]);
+        perDisk(K, nl.rowStart[r], nl.rowStart[r + 1], rowSums[r]);
       if (r == first) continue;
       gatherRow<Friction>(K, nl.rowStart[r], nl.rowStart[r + 1]);
       if (rowReady) (*rowReady)(r);
@@ -310,7 +319,11 @@ void computeT(State& s, NeighborList& nl, const ContactLaw& law, double dt, bool
       if (rowReady) (*rowReady)(first);
     }
   });
-  for (const auto& rp : rowPower) previous += rp;  // fixed order: thread-count independent
+  nl.virialX = nl.virialY = 0;
+  for (const RowSums& r : rowSums) {  // fixed order: thread-count independent
+    previous += r.power;
+    nl.virialX += r.virialX, nl.virialY += r.virialY;
+  }
 }
 
 }  // namespace

@@ -52,7 +52,8 @@ inline RelativeVelocity relativeVelocity(double dvx, double dvy, double nx, doub
   return {dvx * nx + dvy * ny, -dvx * ny + dvy * nx - spinSum};
 }
 
-// Computes this step's contact forces and torques into s.p.fx/fy/tq (zeroed first).
+// Computes this step's contact forces and torques into s.p.fx/fy/tq (zeroed first), and the
+// contact virial into nl.virialX/Y.
 // If `previousValid`, the stored contacts are first advanced with the stored velocities and
 // their power is added to `previous`; otherwise tangential springs are not advanced (first
 // step after preparation or a change of law).

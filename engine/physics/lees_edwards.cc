@@ -14,18 +14,8 @@ void LeesEdwards::reindex(const State&) {
 WallForces LeesEdwards::imposeVelocities(State& s, double gammaDot) {
   const std::vector<PairState>& pairs = list_->pairs;
   const bool friction = !list_->xi.empty();
-  const Particles& p = s.p;
-  // Contact virial sum_pairs r_y f (f = f_N n + f_T t on j from i, r = (R_i + R_j - h) n).
-  double virialX = 0, virialY = 0;
-  for (size_t i = 0; i + 1 < list_->start.size(); ++i)
-    for (int32_t k = list_->start[i]; k < list_->start[i + 1]; ++k) {
-      const PairState& pk = pairs[k];
-      if (pk.fn <= 0) continue;
-      const double fT = friction ? -law_->kt * list_->xi[k] : 0.0;
-      const double ry = (p.R[i] + p.R[pk.partner] - pk.fn / law_->kn) * pk.ny;
-      virialX += ry * (pk.fn * pk.nx - fT * pk.ny);
-      virialY += ry * (pk.fn * pk.ny + fT * pk.nx);
-    }
+  // Contact virial sum_pairs r_y f (f = f_N n + f_T t on j from i), from the force pass.
+  const double virialX = list_->virialX, virialY = list_->virialY;
   // Force on the images of the seam pairs' partners from their owners: the boundary's work.
   seamX_ = seamY_ = 0;
   for (int32_t k : seam_) {

@@ -39,6 +39,11 @@ class NeighborList {
   // Forces that row r's pairs exert on row r+1, kept apart so that no two rows write the same
   // memory (contacts.cc); zero between steps.
   std::vector<double> carryX, carryY, carryT;
+  // The last force pass's contact virial, sum over touching pairs of r_y F (F = f_N n + f_T t
+  // on j from i, r = x_j - x_i through the pair's image): what a Lees-Edwards box reads its
+  // stress from, summed in the pass (a pass of its own over the pairs cost a quarter of a
+  // 30,000-disk step).
+  double virialX = 0, virialY = 0;
 
   // Reference of the last build for the displacement criterion.
   std::vector<double> x0, y0;
