@@ -2,7 +2,8 @@
 // the listed one, which lists the touching pairs branch-free first, give the same forces,
 // torques, contact states and powers to rounding, on walls and in a Lees-Edwards box, with and
 // without friction, while contacts form and open; the listed one is thread-count invariant
-// to the bit; both sum the contact virial; the automatic choice follows the pair count only.
+// to the bit; both sum a Lees-Edwards box's contact virial; the automatic choice follows the pair
+// count only.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,8 +15,10 @@
 namespace shearlab {
 namespace {
 
-// A sheared packing whose disks then moved by ~Delta at random, so that in the pass some
-// stored contacts open and some pairs touch for the first time.
+// A sheared packing whose disks then moved by a few Delta at random, whose box narrowed by
+// 0.03 D (pairs across the x seam close in) and, in a Lees-Edwards box, whose images moved by
+// 0.1 D along the sheared seam (all within the skin), so that in the pass some stored contacts
+// open and some pairs touch for the first time, across both periodic seams too.
 struct Jittered {
   State state;
   NeighborList neighbors;
@@ -30,9 +33,11 @@ Jittered jitteredState(double mu, BoundaryKind boundary) {
   sim.advance(300);
   Jittered j{sim.state(), sim.neighbors(), sim.contactLaw(), sim.dt()};
   std::mt19937 rng(3);
-  std::normal_distribution<double> gauss(0.0, 2e-3);
+  std::normal_distribution<double> gauss(0.0, 5e-3);
   for (size_t i = 0; i < j.state.p.size(); ++i)
     if (j.state.p.isFree(i)) j.state.p.x[i] += gauss(rng), j.state.p.y[i] += gauss(rng);
+  j.state.Lx -= 0.03;
+  if (boundary == BoundaryKind::LeesEdwards) j.state.walls.topShift += 0.1;
   return j;
 }
 
@@ -71,7 +76,7 @@ TEST(PairPasses, ListedKernelGivesThePerDiskForcesToRounding) {
       EXPECT_NEAR(pa.normal, pb.normal, 1e-12 * scale);
       EXPECT_NEAR(pa.sliding, pb.sliding, 1e-12 * scale);
       EXPECT_NEAR(pa.rolling, pb.rolling, 1e-12 * scale);
-      int opened = 0, formed = 0, sliding = 0;
+      int opened = 0, formed = 0, formedAcrossX = 0, formedAcrossY = 0, sliding = 0;
       const auto& before = start.neighbors.pairs;
       const auto& pairsA = a.neighbors.pairs;
       const auto& pairsB = b.neighbors.pairs;
@@ -83,11 +88,18 @@ TEST(PairPasses, ListedKernelGivesThePerDiskForcesToRounding) {
           EXPECT_NEAR(a.neighbors.xi[k], b.neighbors.xi[k], 1e-12 * largest(a.neighbors.xi));
         }
         opened += before[k].fn > 0 && pairsA[k].fn == 0;
-        formed += before[k].fn == 0 && pairsA[k].fn > 0;
+        const bool newContact = before[k].fn == 0 && pairsA[k].fn > 0;
+        formed += newContact;
+        formedAcrossX += newContact && pairsA[k].image != 0;
+        formedAcrossY += newContact && pairsA[k].imageY != 0;
         sliding += pairsA[k].sliding;
       }
       EXPECT_GT(opened, 0) << "some stored contacts must open in the pass";
       EXPECT_GT(formed, 0) << "some pairs must touch for the first time";
+      EXPECT_GT(formedAcrossX, 0) << "across the x seam too";
+      if (boundary == BoundaryKind::LeesEdwards) {
+        EXPECT_GT(formedAcrossY, 0) << "and across the sheared one";
+      }
       if (mu > 0) {
         EXPECT_GT(sliding, 0);
       }
@@ -112,24 +124,26 @@ std::pair<double, double> storedVirial(const Jittered& j) {
   return {vx, vy};
 }
 
-TEST(PairPasses, BothKernelsSumTheContactVirial) {
-  // The pass's virial against the pairs' stored contacts, through the seam's images too.
-  for (BoundaryKind boundary : {BoundaryKind::Walls, BoundaryKind::LeesEdwards})
-    for (PairPass pass : {PairPass::PerDisk, PairPass::Listed}) {
-      SCOPED_TRACE(::testing::Message() << "boundary " << int(boundary) << " pass " << int(pass));
-      Jittered j = jitteredState(0.5, boundary);
-      j.neighbors.virialX = j.neighbors.virialY = NAN;
-      forcePass(j, pass);
-      const auto [vx, vy] = storedVirial(j);
-      const double scale = std::abs(vx) + std::abs(vy);
-      ASSERT_GT(std::abs(vy), 0.0);
-      EXPECT_NEAR(j.neighbors.virialX, vx, 1e-12 * scale);
-      EXPECT_NEAR(j.neighbors.virialY, vy, 1e-12 * scale);
-    }
+TEST(PairPasses, BothKernelsSumTheContactVirialInALeesEdwardsBox) {
+  // The pass's virial against the pairs' stored contacts, through the seam's images too; with
+  // walls, which do not read it, it is not summed.
+  for (PairPass pass : {PairPass::PerDisk, PairPass::Listed}) {
+    SCOPED_TRACE(::testing::Message() << "pass " << int(pass));
+    Jittered j = jitteredState(0.5, BoundaryKind::LeesEdwards);
+    forcePass(j, pass);
+    const auto [vx, vy] = storedVirial(j);
+    const double scale = std::abs(vx) + std::abs(vy);
+    ASSERT_GT(std::abs(vy), 0.0);
+    EXPECT_NEAR(j.neighbors.virialX, vx, 1e-12 * scale);
+    EXPECT_NEAR(j.neighbors.virialY, vy, 1e-12 * scale);
+    Jittered walls = jitteredState(0.5, BoundaryKind::Walls);
+    forcePass(walls, pass);
+    EXPECT_TRUE(std::isnan(walls.neighbors.virialY));
+  }
 }
 
 TEST(PairPasses, ListedKernelIsThreadCountInvariantToTheBit) {
-  const Jittered start = jitteredState(0.5, BoundaryKind::Walls);
+  const Jittered start = jitteredState(0.5, BoundaryKind::LeesEdwards);
   Jittered one = start, two = start;
   const ContactPower p1 = forcePass(one, PairPass::Listed, 1);
   const ContactPower p2 = forcePass(two, PairPass::Listed, 2);
@@ -142,6 +156,30 @@ TEST(PairPasses, ListedKernelIsThreadCountInvariantToTheBit) {
   EXPECT_EQ(p1.rolling, p2.rolling);
   EXPECT_EQ(one.neighbors.virialX, two.neighbors.virialX);
   EXPECT_EQ(one.neighbors.virialY, two.neighbors.virialY);
+}
+
+TEST(PairPasses, AutomaticChoiceListsAboveTheThreshold) {
+  // A triangular lattice of 25,600 overlapping disks has ~3 touching pairs per disk: above
+  // kListedPassPairs the automatic choice is the listed kernel, bit for bit.
+  std::vector<testing::Disk> disks;
+  constexpr int kSide = 160;
+  constexpr double kSpacing = 0.98;
+  for (int r = 0; r < kSide; ++r)
+    for (int c = 0; c < kSide; ++c)
+      disks.push_back({(c + 0.5 * (r % 2)) * kSpacing, 2.0 + r * kSpacing * std::sqrt(0.75), 0.5});
+  Jittered lattice{testing::placeDisks(disks, kSide * kSpacing), NeighborList{},
+                   ContactLaw{1000, 500, 0.5}, 1e-3};
+  lattice.neighbors.rebuild(lattice.state, 0.3, true);
+  ASSERT_GE(lattice.neighbors.pairCount(), kListedPassPairs);
+  Jittered automatic = lattice, listed = lattice;
+  const ContactPower pa = forcePass(automatic, PairPass::Automatic, 2);
+  const ContactPower pl = forcePass(listed, PairPass::Listed, 1);
+  EXPECT_EQ(automatic.state.p.fx, listed.state.p.fx);
+  EXPECT_EQ(automatic.state.p.fy, listed.state.p.fy);
+  EXPECT_EQ(pa.normal, pl.normal);
+  int touching = 0;
+  for (const PairState& pk : automatic.neighbors.pairs) touching += pk.fn > 0;
+  EXPECT_GT(touching, 2 * kSide * kSide) << "a dense packing, not a sparse one";
 }
 
 TEST(PairPasses, AutomaticChoiceFollowsThePairCountOnly) {

@@ -146,7 +146,7 @@ __attribute__((always_inline)) inline bool pairLaw(const Kernel& K, int32_t k, c
 // Whether a pair touches, and how many pairs a disk has, are branches that follow the contact
 // network; a branch predictor learns them up to ~10,000 pairs (docs/benchmarks.md "What the
 // jump is"), and then this kernel is the fastest.
-template <bool Friction, bool Lagged>
+template <bool Friction, bool Lagged, bool Virial>
 void perDiskRow(const Kernel K, int32_t begin, int32_t end, RowSums& rowSums) {
   RowSums sums;
   double* __restrict fx = K.fx;
@@ -167,7 +167,7 @@ void perDiskRow(const Kernel K, int32_t begin, int32_t end, RowSums& rowSums) {
         const int32_t j = f.partner;
         px[j] += f.x, py[j] += f.y;
         fxi -= f.x, fyi -= f.y;
-        sums.virialX += f.separationY * f.x, sums.virialY += f.separationY * f.y;
+        if (Virial) sums.virialX += f.separationY * f.x, sums.virialY += f.separationY * f.y;
         if (Friction) pt[j] -= f.partnerR * f.tangential, tqi -= o.R * f.tangential;
       }
     };
@@ -187,10 +187,11 @@ struct RowScratch {
 
 // The listed kernel, for systems too large for the predictor to learn: two flat passes over
 // the row's pairs. The first, branch-free, lists the pairs that touch or did (the others have
-// nothing to do); the second runs the branchless contact law on those, where the outcome is
-// nearly always "in contact". Its sums run in another order (and its cap's stretch through a
-// product): the same forces to rounding, not to the bit, as the per-disk kernel.
-template <bool Friction, bool Lagged>
+// nothing to do); the second runs the contact law on those, its sliding outcome without
+// branches; there the branch on touching nearly always says "in contact". Its force sums run
+// in another order (and its cap's stretch through a product): the same forces to rounding,
+// not to the bit, as the per-disk kernel (the powers are summed in the same order).
+template <bool Friction, bool Lagged, bool Virial>
 void listedRow(const Kernel K, int32_t begin, int32_t end, RowSums& rowSums, RowScratch& scratch) {
   RowSums sums;
   double* __restrict fx = K.fx;
@@ -200,7 +201,7 @@ void listedRow(const Kernel K, int32_t begin, int32_t end, RowSums& rowSums, Row
   const double* __restrict y = K.y;
   const double* __restrict R = K.R;
   const int32_t* __restrict owner = K.owner;
-  const PairState* __restrict pairs = K.pairs;
+  const PairState* pairs = K.pairs;  // not restrict: pairLaw writes them
   for (int32_t i = begin; i < end; ++i) {
     fx[i] = 0, fy[i] = 0;
     if (Friction) tq[i] = 0;
@@ -233,7 +234,7 @@ void listedRow(const Kernel K, int32_t begin, int32_t end, RowSums& rowSums, Row
     double* __restrict pt = carried ? K.carryT : tq;
     px[j] += f.x, py[j] += f.y;
     fx[i] -= f.x, fy[i] -= f.y;
-    sums.virialX += f.separationY * f.x, sums.virialY += f.separationY * f.y;
+    if (Virial) sums.virialX += f.separationY * f.x, sums.virialY += f.separationY * f.y;
     if (Friction) pt[j] -= f.partnerR * f.tangential, tq[i] -= o.R * f.tangential;
   }
   rowSums = sums;
@@ -260,8 +261,6 @@ void computeT(State& s, NeighborList& nl, const ContactLaw& law, double dt, bool
   }
   if (pass == PairPass::Automatic)
     pass = nl.pairCount() < kListedPassPairs ? PairPass::PerDisk : PairPass::Listed;
-  if (pass == PairPass::Listed && nl.owner.size() != nl.pairs.size())
-    nl.setOwners();  // a list restored from a checkpoint carries none
   const Kernel K{p.x.data(),
                  p.y.data(),
                  p.R.data(),
@@ -299,8 +298,16 @@ void computeT(State& s, NeighborList& nl, const ContactLaw& law, double dt, bool
   // the same thread did the row below, the chunk's first row after the barrier. A row's
   // positions and velocities are read by its own pairs and the row below's only (a
   // Lees-Edwards top row's pairs read row 0, the first of a chunk), so a gathered row is ready.
-  const auto perDisk = previousValid ? perDiskRow<Friction, true> : perDiskRow<Friction, false>;
-  const auto listed = previousValid ? listedRow<Friction, true> : listedRow<Friction, false>;
+  // The virial only where a boundary reads it (Lees-Edwards): 2% of a wall step's instructions.
+  const bool virial = nl.periodicY;
+  const auto perDisk =
+      previousValid
+          ? (virial ? perDiskRow<Friction, true, true> : perDiskRow<Friction, true, false>)
+          : (virial ? perDiskRow<Friction, false, true> : perDiskRow<Friction, false, false>);
+  const auto listed =
+      previousValid
+          ? (virial ? listedRow<Friction, true, true> : listedRow<Friction, true, false>)
+          : (virial ? listedRow<Friction, false, true> : listedRow<Friction, false, false>);
   ThreadTeam::run(threads, [&](int t, int T) {
     thread_local RowScratch scratch;
     const auto [first, last] = rowShare(rows, t, T);
@@ -319,7 +326,7 @@ void computeT(State& s, NeighborList& nl, const ContactLaw& law, double dt, bool
       if (rowReady) (*rowReady)(first);
     }
   });
-  nl.virialX = nl.virialY = 0;
+  nl.virialX = nl.virialY = virial ? 0.0 : NAN;
   for (const RowSums& r : rowSums) {  // fixed order: thread-count independent
     previous += r.power;
     nl.virialX += r.virialX, nl.virialY += r.virialY;

@@ -42,7 +42,7 @@ class NeighborList {
   // The last force pass's contact virial, sum over touching pairs of r_y F (F = f_N n + f_T t
   // on j from i, r = x_j - x_i through the pair's image): what a Lees-Edwards box reads its
   // stress from, summed in the pass (a pass of its own over the pairs cost a quarter of a
-  // 30,000-disk step).
+  // 30,000-disk step). Summed in a Lees-Edwards box (periodicY) only, NaN otherwise.
   double virialX = 0, virialY = 0;
 
   // Reference of the last build for the displacement criterion.

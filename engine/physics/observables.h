@@ -55,7 +55,7 @@ struct Sample {
   // Inertial mode (engine/physics/inertial_observables.h); NaN in overdamped runs.
   double I = NAN, St = NAN;            // inertial number gamma_dot D sqrt(rho/p), St = I^2 / J
   double E_kin = NAN, E_kin_na = NAN;  // kinetic energy: lab frame, relative to the affine flow
-  double dEkin_dt = NAN;               // (E_kin change over the interval) / its duration
+  double dEkin_dt = NAN;               // interval mean of each step's E_kin change / its dt
   // The dashpots' dissipation; the scheme's own term (leapfrog or implicit).
   double D_coll = NAN, D_int = NAN;
   double Dt_coll = NAN;  // D_coll / (Omega p gamma_dot)

@@ -706,6 +706,7 @@ void Simulation::load(BinaryReader& in) {
          std::isfinite(state_.p.R[i]);
   ok = ok && std::isfinite(state_.Lx) && state_.Lx > 0;
   if (!ok) throw CheckpointError("checkpoint state is inconsistent");
+  nl.setOwners();  // not stored: follows from start
   if (hasWalls && leesEdwards()) {
     makeLeesEdwards();
     walls_->reindex(state_);
