@@ -23,6 +23,9 @@ TEST(Estimate, StepsTimeAndThreadsFollowTheScene) {
   EXPECT_NEAR(e.grains, 400 + 4 * s.wall_thickness * boxWidth(s) / 2 / 0.85, 1e-9);
   EXPECT_DOUBLE_EQ(e.wallSeconds, double(e.prepSteps + e.shearSteps) * e.grains / 2e7);
   EXPECT_GT(e.memoryBytes, 0);
+  Scene bulk = s;
+  bulk.boundary = BoundaryKind::LeesEdwards;
+  EXPECT_EQ(estimateCost(bulk, 2e7, 1).grains, 400.0) << "a Lees-Edwards box has no wall grains";
 
   // Twice the strain: the shear steps double, the preparation stays.
   Scene longer = s;

@@ -75,7 +75,7 @@ ArgParser runParser(RunOptions& o) {
               &o.resume)
       .option("--from", "RUN_DIR",
               "warm start from another run's final state (same N), pre-shear first", &o.from)
-      .option("--threads", "N", "OpenMP threads (default: one per 3000 grains, at most the cores)",
+      .option("--threads", "N", "worker threads (default: one per 3000 grains, at most the cores)",
               [&o](const std::string& v) { o.threads = parseInteger("--threads", v, 1, 1024); })
       .flag("--force", "overwrite a run in DIR; resume a checkpoint of another version", &o.force)
       .flag("--quiet", "no progress on stderr", &o.quiet, "-q")

@@ -66,8 +66,10 @@ CostEstimate estimateCost(const Scene& s, double rateOneThread, int threads) {
   CostEstimate e;
   e.prepSteps = expectedPreparationSteps(s);
   e.shearSteps = shearStepsWithSchedule(s);
-  // Wall grains: two strips of wall_thickness diameters over the box width.
-  e.grains = double(s.N) + 2.0 * s.wall_thickness * boxWidth(s) / 0.85;
+  // Wall grains: two strips of wall_thickness diameters over the box width (none in a
+  // Lees-Edwards box).
+  e.grains = double(s.N);
+  if (s.boundary == BoundaryKind::Walls) e.grains += 2.0 * s.wall_thickness * boxWidth(s) / 0.85;
   e.threads = std::max(1, threads);
   const double perThread = e.grains / e.threads;
   const double speedup = perThread >= kGrainsPerThread ? 1 + 0.6 * (e.threads - 1) : 1.0;
