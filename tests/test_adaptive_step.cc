@@ -9,6 +9,7 @@
 #include "engine/io/binary_io.h"
 #include "engine/physics/adaptive_step.h"
 #include "engine/physics/inertia.h"
+#include "engine/physics/inertial_observables.h"
 #include "engine/run/guards.h"
 #include "preset_errors.h"
 #include "test_support.h"
@@ -185,6 +186,48 @@ TEST(AdaptiveStep, InertialDashpotsKeepTheirMargin) {
   const int damped = mostSubsteps(0.1), elastic = mostSubsteps(1.0);
   EXPECT_GT(damped, elastic) << "the dashpots' share shortens the substeps";
   EXPECT_GE(damped, 2);
+}
+
+// Kinetic energy of the free disks, lab frame (what the inertial step's kineticChange counts).
+double freeKineticEnergy(const Simulation& sim) {
+  const Scene& sc = sim.scene();
+  return kineticEnergy(sim.state(), sc.density, sc.mu_p > 0, sc.gammaDot(),
+                       sim.state().walls.yBottom, sim.dt())
+      .total;
+}
+
+TEST(AdaptiveStep, OnlyTheShearsFirstSubstepStartsOnTheAffineFlow) {
+  // A step's kinetic change, summed over its substeps, is the change of the disks' kinetic
+  // energy over the step when each substep goes on from the one before: from the last step's
+  // end for every step after the first, and from the affine flow V^a = gamma_dot (y - y_b),
+  // omega^a = -gamma_dot / 2 for the first. A substep restarted on the affine flow breaks it.
+  Scene sc = inertialAdaptiveScene(2.0, 10.0);
+  sc.adaptive_displacement = 0.05;  // several substeps per step
+  sc.preshear_strain = 0;           // no dilation in the affine flow
+  Simulation sim(sc);
+  sim.finishPreparation();
+  const Particles& p = sim.state().p;
+  const double gd = sc.gammaDot(), yb = sim.state().walls.yBottom;
+  double affine = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    if (!p.isFree(i)) continue;
+    const double vx = gd * (p.y[i] - yb), wa = -0.5 * gd;
+    affine += 0.5 * diskMass(sc.density, p.R[i]) * vx * vx +
+              0.5 * diskMomentOfInertia(sc.density, p.R[i]) * wa * wa;
+  }
+  double before = affine;
+  int most = 0;
+  for (int k = 0; k < 30; ++k) {
+    sim.step();
+    if (sim.sampleDue()) sim.takeSample();
+    most = std::max(most, sim.substeps());
+    const double after = freeKineticEnergy(sim);
+    ASSERT_NEAR(sim.lastStep().kineticChange, after - before,
+                1e-10 * (std::abs(after) + std::abs(before)))
+        << "step " << k << ", " << sim.substeps() << " substeps";
+    before = after;
+  }
+  EXPECT_GE(most, 3) << "the steps must be split";
 }
 
 TEST(AdaptiveStep, InertialBalanceClosesWithWeightedSubsteps) {
