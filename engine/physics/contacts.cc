@@ -35,7 +35,8 @@ inline double select(bool pick, double a, double b) {
   return out;
 }
 
-// The disk i of a pair, read once per disk by the per-disk kernel.
+// The disk i of a pair: read once per disk by the per-disk kernel, once per listed pair by the
+// listed one.
 struct Owner {
   double x, y, R, vx, vy, spin;  // spin: R w (friction only)
 };
