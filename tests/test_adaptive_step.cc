@@ -246,15 +246,8 @@ TEST(AdaptiveStep, InertialBalanceClosesWithWeightedSubsteps) {
     if (!sim.sampleDue()) continue;
     const Sample& s = sim.takeSample();
     ++samples;
-    const double scale = std::abs(s.P_ext) + std::abs(s.D_visc) + std::abs(s.D_normal) +
-                         std::abs(s.D_slid) + std::abs(s.D_roll) + std::abs(s.D_coll) +
-                         std::abs(s.dEkin_dt) + std::abs(s.D_int);
     ASSERT_GT(s.D_coll, 0.0) << "strain " << s.strain;
-    ASSERT_NEAR(
-        (s.P_ext - s.D_visc - s.D_normal - s.D_slid - s.D_roll - s.D_coll - s.dEkin_dt - s.D_int) /
-            scale,
-        0.0, 1e-10)
-        << "strain " << s.strain;
+    ASSERT_NEAR(testing::inertialSampleImbalance(s), 0.0, 1e-10) << "strain " << s.strain;
   }
   EXPECT_GT(samples, 5);
   EXPECT_GE(most, 3) << "the displacement bound splits steps";

@@ -201,14 +201,9 @@ TEST(Inertial, SampleBalanceClosesAcrossALiveTimeStepEdit) {
   sim.changeParameters(finer);
   while (!sim.sampleDue()) sim.step();
   const Sample& s = sim.takeSample();
-  const double scale = std::abs(s.P_ext) + std::abs(s.D_visc) + std::abs(s.D_normal) +
-                       std::abs(s.D_slid) + std::abs(s.D_roll) + std::abs(s.D_coll) +
-                       std::abs(s.dEkin_dt) + std::abs(s.D_int);
-  EXPECT_GT(std::abs(s.dEkin_dt), 1e-6 * scale) << "the kinetic energy must change";
-  EXPECT_NEAR(
-      (s.P_ext - s.D_visc - s.D_normal - s.D_slid - s.D_roll - s.D_coll - s.dEkin_dt - s.D_int) /
-          scale,
-      0.0, 1e-10);
+  EXPECT_GT(std::abs(s.dEkin_dt), 1e-6 * testing::inertialSampleScale(s))
+      << "the kinetic energy must change";
+  EXPECT_NEAR(testing::inertialSampleImbalance(s), 0.0, 1e-10);
 }
 
 TEST(Inertial, TinyStokesNumberFollowsTheOverdampedTrajectory) {

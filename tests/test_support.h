@@ -93,6 +93,18 @@ inline double bodyPowerMagnitude(const State& s) {
   return sum;
 }
 
+// An inertial sample's balance terms: the sum of their magnitudes, and the whole balance
+// P_ext - D_visc - D_cont - D_coll - dE_kin/dt - D_int over it (zero to rounding in every
+// sample).
+inline double inertialSampleScale(const Sample& s) {
+  return std::abs(s.P_ext) + std::abs(s.D_visc) + std::abs(s.D_normal) + std::abs(s.D_slid) +
+         std::abs(s.D_roll) + std::abs(s.D_coll) + std::abs(s.dEkin_dt) + std::abs(s.D_int);
+}
+inline double inertialSampleImbalance(const Sample& s) {
+  return (s.P_ext - s.D_visc - s.D_normal - s.D_slid - s.D_roll - s.D_coll - s.dEkin_dt - s.D_int) /
+         inertialSampleScale(s);
+}
+
 // Elastic energy of the normal springs of the stored contacts.
 inline double normalElasticEnergy(const NeighborList& nl, double kn) {
   double e = 0;
