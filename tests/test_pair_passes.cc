@@ -1,9 +1,9 @@
 // The force pass's two ways through the pairs (contacts.h PairPass): the per-disk kernel and
-// the listed one, which lists the touching pairs branch-free first, give the same forces,
-// torques, contact states and powers to rounding, on walls and in a Lees-Edwards box, with and
-// without friction, while contacts form and open; the listed one is thread-count invariant
-// to the bit; both sum a Lees-Edwards box's contact virial; the automatic choice follows the pair
-// count only.
+// the listed one, which lists the touching pairs branch-free first, give the same bits (forces,
+// torques, contact states, powers, virial) on walls and in a Lees-Edwards box, with and
+// without friction, while contacts form and open; so the automatic choice, made per thread,
+// leaves the pass thread-count invariant to the bit; both sum a Lees-Edwards box's contact
+// virial.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -32,6 +32,9 @@ Jittered jitteredState(double mu, BoundaryKind boundary) {
   sim.finishPreparation();
   sim.advance(300);
   Jittered j{sim.state(), sim.neighbors(), sim.contactLaw(), sim.dt()};
+  // A k_t whose reciprocal is far from exact: a stretch computed as a product in one kernel
+  // and a quotient in the other then differs in half the sliding contacts (1 in 8 at 500).
+  j.law.kt = 0.499 * j.law.kn;
   std::mt19937 rng(3);
   std::normal_distribution<double> gauss(0.0, 5e-3);
   for (size_t i = 0; i < j.state.p.size(); ++i)
@@ -47,21 +50,31 @@ ContactPower forcePass(Jittered& j, PairPass pass, int threads = 1) {
   return power;
 }
 
-double largest(const std::vector<double>& v) {
-  double m = 0;
-  for (double x : v) m = std::max(m, std::abs(x));
-  return m;
+// Every number the pass writes, bit for bit.
+void expectSameBits(const Jittered& a, const Jittered& b, const ContactPower& pa,
+                    const ContactPower& pb) {
+  EXPECT_EQ(a.state.p.fx, b.state.p.fx);
+  EXPECT_EQ(a.state.p.fy, b.state.p.fy);
+  EXPECT_EQ(a.state.p.tq, b.state.p.tq);
+  EXPECT_EQ(a.neighbors.xi, b.neighbors.xi);
+  EXPECT_EQ(pa.normal, pb.normal);
+  EXPECT_EQ(pa.sliding, pb.sliding);
+  EXPECT_EQ(pa.rolling, pb.rolling);
+  ASSERT_EQ(a.neighbors.pairs.size(), b.neighbors.pairs.size());
+  for (size_t k = 0; k < a.neighbors.pairs.size(); ++k) {
+    const PairState &x = a.neighbors.pairs[k], &y = b.neighbors.pairs[k];
+    ASSERT_TRUE(x.fn == y.fn && x.nx == y.nx && x.ny == y.ny && x.sliding == y.sliding)
+        << "pair " << k;
+  }
+  if (std::isnan(a.neighbors.virialX)) {
+    EXPECT_TRUE(std::isnan(b.neighbors.virialX));
+  } else {
+    EXPECT_EQ(a.neighbors.virialX, b.neighbors.virialX);
+    EXPECT_EQ(a.neighbors.virialY, b.neighbors.virialY);
+  }
 }
 
-void expectClose(const std::vector<double>& a, const std::vector<double>& b, const char* what) {
-  ASSERT_EQ(a.size(), b.size());
-  const double scale = std::max(largest(a), 1e-300);
-  double worst = 0;
-  for (size_t i = 0; i < a.size(); ++i) worst = std::max(worst, std::abs(a[i] - b[i]));
-  EXPECT_LT(worst / scale, 1e-12) << what;
-}
-
-TEST(PairPasses, ListedKernelGivesThePerDiskForcesToRounding) {
+TEST(PairPasses, ListedKernelGivesThePerDiskBits) {
   for (BoundaryKind boundary : {BoundaryKind::Walls, BoundaryKind::LeesEdwards})
     for (double mu : {0.5, 0.0}) {
       SCOPED_TRACE(::testing::Message() << "mu_p " << mu << " boundary " << int(boundary));
@@ -69,30 +82,17 @@ TEST(PairPasses, ListedKernelGivesThePerDiskForcesToRounding) {
       Jittered a = start, b = start;
       const ContactPower pa = forcePass(a, PairPass::PerDisk);
       const ContactPower pb = forcePass(b, PairPass::Listed);
-      expectClose(a.state.p.fx, b.state.p.fx, "fx");
-      expectClose(a.state.p.fy, b.state.p.fy, "fy");
-      if (mu > 0) expectClose(a.state.p.tq, b.state.p.tq, "torque");
-      const double scale = std::abs(pa.normal) + std::abs(pa.sliding) + std::abs(pa.rolling);
-      EXPECT_NEAR(pa.normal, pb.normal, 1e-12 * scale);
-      EXPECT_NEAR(pa.sliding, pb.sliding, 1e-12 * scale);
-      EXPECT_NEAR(pa.rolling, pb.rolling, 1e-12 * scale);
+      expectSameBits(a, b, pa, pb);
       int opened = 0, formed = 0, formedAcrossX = 0, formedAcrossY = 0, sliding = 0;
       const auto& before = start.neighbors.pairs;
-      const auto& pairsA = a.neighbors.pairs;
-      const auto& pairsB = b.neighbors.pairs;
-      for (size_t k = 0; k < pairsA.size(); ++k) {
-        ASSERT_EQ(pairsA[k].fn > 0, pairsB[k].fn > 0) << "pair " << k;
-        EXPECT_NEAR(pairsA[k].fn, pairsB[k].fn, 1e-12 * std::abs(pairsA[k].fn));
-        if (mu > 0) {
-          EXPECT_EQ(pairsA[k].sliding, pairsB[k].sliding) << "pair " << k;
-          EXPECT_NEAR(a.neighbors.xi[k], b.neighbors.xi[k], 1e-12 * largest(a.neighbors.xi));
-        }
-        opened += before[k].fn > 0 && pairsA[k].fn == 0;
-        const bool newContact = before[k].fn == 0 && pairsA[k].fn > 0;
+      const auto& after = a.neighbors.pairs;
+      for (size_t k = 0; k < after.size(); ++k) {
+        opened += before[k].fn > 0 && after[k].fn == 0;
+        const bool newContact = before[k].fn == 0 && after[k].fn > 0;
         formed += newContact;
-        formedAcrossX += newContact && pairsA[k].image != 0;
-        formedAcrossY += newContact && pairsA[k].imageY != 0;
-        sliding += pairsA[k].sliding;
+        formedAcrossX += newContact && after[k].image != 0;
+        formedAcrossY += newContact && after[k].imageY != 0;
+        sliding += after[k].sliding;
       }
       EXPECT_GT(opened, 0) << "some stored contacts must open in the pass";
       EXPECT_GT(formed, 0) << "some pairs must touch for the first time";
@@ -158,11 +158,12 @@ TEST(PairPasses, ListedKernelIsThreadCountInvariantToTheBit) {
   EXPECT_EQ(one.neighbors.virialY, two.neighbors.virialY);
 }
 
-TEST(PairPasses, AutomaticChoiceListsAboveTheThreshold) {
-  // A triangular lattice of 25,600 overlapping disks has ~3 touching pairs per disk: above
-  // kListedPassPairs the automatic choice is the listed kernel, bit for bit.
+TEST(PairPasses, AutomaticChoiceMadePerThreadKeepsTheBits) {
+  // A triangular lattice of overlapping disks, ~3 touching pairs per disk: above
+  // kListedPassPairs on one thread, below it in each half on two, so that one and two
+  // threads run different kernels.
   std::vector<testing::Disk> disks;
-  constexpr int kSide = 160;
+  constexpr int kSide = 100;
   constexpr double kSpacing = 0.98;
   for (int r = 0; r < kSide; ++r)
     for (int c = 0; c < kSide; ++c)
@@ -171,28 +172,16 @@ TEST(PairPasses, AutomaticChoiceListsAboveTheThreshold) {
                    ContactLaw{1000, 500, 0.5}, 1e-3};
   lattice.neighbors.rebuild(lattice.state, 0.3, true);
   ASSERT_GE(lattice.neighbors.pairCount(), kListedPassPairs);
-  Jittered automatic = lattice, listed = lattice;
-  const ContactPower pa = forcePass(automatic, PairPass::Automatic, 2);
-  const ContactPower pl = forcePass(listed, PairPass::Listed, 1);
-  EXPECT_EQ(automatic.state.p.fx, listed.state.p.fx);
-  EXPECT_EQ(automatic.state.p.fy, listed.state.p.fy);
-  EXPECT_EQ(pa.normal, pl.normal);
+  ASSERT_LT(lattice.neighbors.pairCount(), 2 * kListedPassPairs * 9 / 10);
+  Jittered one = lattice, two = lattice, perDisk = lattice;
+  const ContactPower p1 = forcePass(one, PairPass::Automatic, 1);
+  const ContactPower p2 = forcePass(two, PairPass::Automatic, 2);
+  const ContactPower pd = forcePass(perDisk, PairPass::PerDisk, 1);
+  expectSameBits(one, two, p1, p2);
+  expectSameBits(one, perDisk, p1, pd);
   int touching = 0;
-  for (const PairState& pk : automatic.neighbors.pairs) touching += pk.fn > 0;
+  for (const PairState& pk : one.neighbors.pairs) touching += pk.fn > 0;
   EXPECT_GT(touching, 2 * kSide * kSide) << "a dense packing, not a sparse one";
-}
-
-TEST(PairPasses, AutomaticChoiceFollowsThePairCountOnly) {
-  // Below kListedPassPairs the per-disk kernel runs: the bits are its own, at any thread count.
-  Jittered start = jitteredState(0.5, BoundaryKind::Walls);
-  ASSERT_LT(start.neighbors.pairCount(), kListedPassPairs);
-  for (int threads : {1, 2}) {
-    Jittered automatic = start, perDisk = start;
-    forcePass(automatic, PairPass::Automatic, threads);
-    forcePass(perDisk, PairPass::PerDisk);
-    EXPECT_EQ(automatic.state.p.fx, perDisk.state.p.fx) << threads << " threads";
-    EXPECT_EQ(automatic.state.p.tq, perDisk.state.p.tq) << threads << " threads";
-  }
 }
 
 }  // namespace

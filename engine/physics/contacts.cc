@@ -19,6 +19,7 @@ struct Kernel {
   PairState* pairs;
   double* xi;
   double Lx, kn, kt, mu, dt;
+  double minusInverseKt;  // -1 / k_t: a sliding spring's stretch multiplies (a division costs)
   // Lees-Edwards image one box up: x shift, height, velocity (all 0 with walls).
   double shift, H, imageVx, imageVy;
 };
@@ -33,6 +34,12 @@ inline double select(bool pick, double a, double b) {
   double out;
   std::memcpy(&out, &r, sizeof out);
   return out;
+}
+
+// a where mask is all ones, b where it is zero: a pointer chosen without a jump.
+inline double* pick(uintptr_t mask, double* a, double* b) {
+  return reinterpret_cast<double*>((reinterpret_cast<uintptr_t>(a) & mask) |
+                                   (reinterpret_cast<uintptr_t>(b) & ~mask));
 }
 
 // The disk i of a pair: read once per disk by the per-disk kernel, once per listed pair by the
@@ -62,7 +69,7 @@ struct RowSums {
 // forces. Returns false when the pair does not touch (its history then erased). Branchless:
 // the sliding/rolling outcome (a coin toss in a large system) through arithmetic and
 // selects, for the listed kernel; the per-disk kernel branches, which a small system's
-// predictor learns (and which keeps its results those of earlier versions to the bit).
+// predictor learns. Both outcomes give the same bits (a select of the same two values).
 template <bool Friction, bool Lagged, bool Branchless>
 __attribute__((always_inline)) inline bool pairLaw(const Kernel& K, int32_t k, const Owner& o,
                                                    RowSums& sums, PairForce& f) {
@@ -120,12 +127,12 @@ __attribute__((always_inline)) inline bool pairLaw(const Kernel& K, int32_t k, c
     const bool slide = std::abs(spring) > cap;
     if (Branchless) {
       fT = std::min(std::max(spring, -cap), cap);
-      xik = select(slide, fT * (-1.0 / K.kt), xik);  // the division hoisted by the compiler
+      xik = select(slide, fT * K.minusInverseKt, xik);
     } else {
       fT = spring;
       if (slide) {
         fT = std::copysign(cap, fT);
-        xik = -fT / K.kt;
+        xik = fT * K.minusInverseKt;
       }
     }
     xis[k] = xik;
@@ -141,12 +148,14 @@ __attribute__((always_inline)) inline bool pairLaw(const Kernel& K, int32_t k, c
 // A cell row's pairs write the row's own forces (fx) and, for partners in the row above, that
 // row's carry arrays. No two rows write the same memory, so rows run in any order on any
 // number of threads, and every force is summed in the same order: results do not depend on
-// the thread count.
+// the thread count. Both kernels visit a row's pairs in the same order and add each force
+// where it goes at once (a disk's partners in its row follow it, so nothing is added to a
+// disk after its own pairs but its carry): they give the same bits.
 
 // The per-disk kernel: for each disk, its pairs in its own row, then those in the row above.
 // Whether a pair touches, and how many pairs a disk has, are branches that follow the contact
-// network; a branch predictor learns them up to ~10,000 pairs (docs/benchmarks.md "What the
-// jump is"), and then this kernel is the fastest.
+// network; a branch predictor learns them up to ~20,000 pairs (docs/benchmarks.md "What the
+// jump is", "The listed kernel"), and then this kernel is the fastest.
 template <bool Friction, bool Lagged, bool Virial>
 void perDiskRow(const Kernel K, int32_t begin, int32_t end, RowSums& rowSums) {
   RowSums sums;
@@ -159,7 +168,6 @@ void perDiskRow(const Kernel K, int32_t begin, int32_t end, RowSums& rowSums) {
   }
   for (int32_t i = begin; i < end; ++i) {
     const Owner o{K.x[i], K.y[i], K.R[i], K.vx[i], K.vy[i], Friction ? K.R[i] * K.w[i] : 0.0};
-    double fxi = 0, fyi = 0, tqi = 0;
     auto pairs = [&](int32_t from, int32_t to, double* __restrict px, double* __restrict py,
                      double* __restrict pt) {
       for (int32_t k = from; k < to; ++k) {
@@ -167,16 +175,13 @@ void perDiskRow(const Kernel K, int32_t begin, int32_t end, RowSums& rowSums) {
         if (!pairLaw<Friction, Lagged, false>(K, k, o, sums, f)) continue;
         const int32_t j = f.partner;
         px[j] += f.x, py[j] += f.y;
-        fxi -= f.x, fyi -= f.y;
+        fx[i] -= f.x, fy[i] -= f.y;
         if (Virial) sums.virialX += f.separationY * f.x, sums.virialY += f.separationY * f.y;
-        if (Friction) pt[j] -= f.partnerR * f.tangential, tqi -= o.R * f.tangential;
+        if (Friction) pt[j] -= f.partnerR * f.tangential, tq[i] -= o.R * f.tangential;
       }
     };
     pairs(K.start[i], K.split[i], fx, fy, tq);
     pairs(K.split[i], K.start[i + 1], K.carryX, K.carryY, K.carryT);
-    fx[i] += fxi;
-    fy[i] += fyi;
-    if (Friction) tq[i] += tqi;
   }
   rowSums = sums;
 }
@@ -189,9 +194,7 @@ struct RowScratch {
 // The listed kernel, for systems too large for the predictor to learn: two flat passes over
 // the row's pairs. The first, branch-free, lists the pairs that touch or did (the others have
 // nothing to do); the second runs the contact law on those, its sliding outcome without
-// branches; there the branch on touching nearly always says "in contact". Its force sums run
-// in another order (and its cap's stretch through a product): the same forces to rounding,
-// not to the bit, as the per-disk kernel (the powers are summed in the same order).
+// branches; there the branch on touching nearly always says "in contact".
 template <bool Friction, bool Lagged, bool Virial>
 void listedRow(const Kernel K, int32_t begin, int32_t end, RowSums& rowSums, RowScratch& scratch) {
   RowSums sums;
@@ -229,10 +232,12 @@ void listedRow(const Kernel K, int32_t begin, int32_t end, RowSums& rowSums, Row
     PairForce f;
     if (!pairLaw<Friction, Lagged, true>(K, k, o, sums, f)) continue;
     const int32_t j = f.partner;
-    const bool carried = k >= K.split[i];  // j in the row above
-    double* __restrict px = carried ? K.carryX : fx;
-    double* __restrict py = carried ? K.carryY : fy;
-    double* __restrict pt = carried ? K.carryT : tq;
+    // j in the row above: its forces go to the carry arrays. Picked through a mask, as a
+    // branch it would be a coin toss per pair.
+    const uintptr_t carried = -static_cast<uintptr_t>(k >= K.split[i]);
+    double* __restrict px = pick(carried, K.carryX, fx);
+    double* __restrict py = pick(carried, K.carryY, fy);
+    double* __restrict pt = pick(carried, K.carryT, tq);
     px[j] += f.x, py[j] += f.y;
     fx[i] -= f.x, fy[i] -= f.y;
     if (Virial) sums.virialX += f.separationY * f.x, sums.virialY += f.separationY * f.y;
@@ -260,8 +265,6 @@ void computeT(State& s, NeighborList& nl, const ContactLaw& law, double dt, bool
     nl.carryY.assign(n, 0.0);
     nl.carryT.assign(n, 0.0);
   }
-  if (pass == PairPass::Automatic)
-    pass = nl.pairCount() < kListedPassPairs ? PairPass::PerDisk : PairPass::Listed;
   const Kernel K{p.x.data(),
                  p.y.data(),
                  p.R.data(),
@@ -284,6 +287,7 @@ void computeT(State& s, NeighborList& nl, const ContactLaw& law, double dt, bool
                  law.kt,
                  law.mu,
                  dt,
+                 Friction ? -1.0 / law.kt : 0.0,
                  nl.periodicY ? s.walls.topShift : 0.0,
                  nl.periodicY ? s.walls.gap() : 0.0,
                  nl.periodicY ? s.walls.topVx : 0.0,
@@ -312,8 +316,13 @@ void computeT(State& s, NeighborList& nl, const ContactLaw& law, double dt, bool
   ThreadTeam::run(threads, [&](int t, int T) {
     thread_local RowScratch scratch;
     const auto [first, last] = rowShare(rows, t, T);
+    // By this thread's pairs: both kernels give the same bits, so the choice is free to
+    // follow what this core's branch predictor has to learn.
+    const size_t chunkPairs = nl.start[nl.rowStart[last]] - nl.start[nl.rowStart[first]];
+    const bool listedChunk =
+        pass == PairPass::Listed || (pass == PairPass::Automatic && chunkPairs >= kListedPassPairs);
     for (int r = first; r < last; ++r) {
-      if (pass == PairPass::Listed)
+      if (listedChunk)
         listed(K, nl.rowStart[r], nl.rowStart[r + 1], rowSums[r], scratch);
       else
         perDisk(K, nl.rowStart[r], nl.rowStart[r + 1], rowSums[r]);
