@@ -30,6 +30,8 @@ add_library(shearlab_engine STATIC
   scene/scene_schema.cc
 )
 target_include_directories(shearlab_engine PUBLIC ${PROJECT_SOURCE_DIR})
+# sqrt without the errno branch and call: the results are the same bits.
+target_compile_options(shearlab_engine PRIVATE -fno-math-errno)
 target_link_libraries(shearlab_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 target_compile_definitions(shearlab_engine PUBLIC SHEARLAB_VERSION="${PROJECT_VERSION}")
 
