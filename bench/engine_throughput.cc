@@ -36,7 +36,11 @@ BENCHMARK(BM_ShearStep)
 
 // Cost per particle-step against system size at a fixed gap (aspect = N / 1000), so that the
 // local structure and the wall fraction are the same at every N: what changes is only how
-// much memory the step streams through. Frictional, one thread.
+// much memory the step streams through. Frictional, one thread. Every size runs the same
+// steps from its prepared state (a fixed iteration count): timed for as long as it takes,
+// 1,000 disks would shear on for 100 times the strain of 64,000 and dilate (2.01 pairs per
+// grain at the start, 1.82 after 180,000 steps), so the sizes would be priced in different
+// states.
 void BM_SizeScaling(benchmark::State& state) {
   const int64_t N = state.range(0);
   auto sim = shearedState(N, 0.5, 1, static_cast<double>(N) / 1000.0);
@@ -52,6 +56,7 @@ BENCHMARK(BM_SizeScaling)
     ->Arg(16000)
     ->Arg(64000)
     ->ArgName("N")
+    ->Iterations(3000)
     ->UseRealTime()
     ->Unit(benchmark::kMicrosecond);
 
