@@ -15,6 +15,7 @@
 #include "engine/io/observable_log.h"
 #include "engine/io/preset.h"
 #include "engine/physics/drag.h"
+#include "engine/physics/inertia.h"
 #include "engine/run/guards.h"
 #include "engine/version.h"
 #include "test_support.h"
@@ -180,12 +181,16 @@ TEST(Guards, PreparationToleratesLargeOverlapsButNotNaN) {
 
 // The stiffness of the linearised step, assembled independently as a dense matrix: k_n along
 // each normal, k_t along the tangent (with the contact-point lever arms) for rolling contacts,
-// the top wall's height as one more degree of freedom.
-double denseDtLambdaMax(const Simulation& sim) {
+// the top wall's height as one more degree of freedom. In the inertial step each disk's drags
+// gain 2 m / dt and 2 I / dt, and a contact between free disks 2 c_n / dt from its dashpot.
+double denseDtLambdaMax(const Simulation& sim, bool dashpots = true) {
   const State& s = sim.state();
   const Particles& p = s.p;
   const NeighborList& nl = sim.neighbors();
   const ContactLaw& law = sim.contactLaw();
+  const Scene& sc = sim.scene();
+  const double rho = sc.inertial() ? sc.density : 0.0, dt = sim.dt();
+  const double zeta = sc.inertial() && dashpots ? dampingRatio(sc.restitution) : 0.0;
   const int n = static_cast<int>(p.size()), wall = 3 * n;
   Eigen::MatrixXd K = Eigen::MatrixXd::Zero(3 * n + 1, 3 * n + 1);
   Eigen::VectorXd drag = Eigen::VectorXd::Ones(3 * n + 1);
@@ -196,8 +201,11 @@ double denseDtLambdaMax(const Simulation& sim) {
     if (dof == wall) return true;
     return p.isFree(dof / 3) && (dof % 3 < 2 || law.friction());
   };
-  for (int i = 0; i < n; ++i)
-    drag.segment(3 * i, 3) << translationalDrag(), translationalDrag(), rotationalDrag(p.R[i]);
+  for (int i = 0; i < n; ++i) {
+    const double m = 2 * rho * M_PI * p.R[i] * p.R[i] / dt;
+    drag.segment(3 * i, 3) << translationalDrag() + m, translationalDrag() + m,
+        rotationalDrag(p.R[i]) + 0.5 * m * p.R[i] * p.R[i];
+  }
   drag[wall] = s.walls.drag;
   for (int i = 0; i + 1 < static_cast<int>(nl.start.size()); ++i)
     for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
@@ -215,7 +223,12 @@ double denseDtLambdaMax(const Simulation& sim) {
         for (const auto& [a, ca] : r)
           for (const auto& [b, cb] : r) K(a, b) += stiffness * ca * cb;
       };
-      add(row(pk.nx, pk.ny, false), law.kn);
+      double kn = law.kn;
+      if (zeta > 0 && p.isFree(i) && p.isFree(j)) {
+        const double mi = rho * M_PI * p.R[i] * p.R[i], mj = rho * M_PI * p.R[j] * p.R[j];
+        kn += 2 * 2 * zeta * std::sqrt(law.kn * mi * mj / (mi + mj)) / dt;
+      }
+      add(row(pk.nx, pk.ny, false), kn);
       if (law.friction() && !pk.sliding) add(row(-pk.ny, pk.nx, true), law.kt);
     }
   std::vector<int> keep;
@@ -239,6 +252,25 @@ TEST(Guards, StabilityEstimateMatchesADenseEigensolve) {
     // 4096 steps, and chatter past the edge only grows.
     EXPECT_GT(estimate, 0.90 * exact) << "30 power iterations get within 10%, mu_p " << mu;
   }
+}
+
+TEST(Guards, InertialStabilityCountsTheDashpots) {
+  // Heavy disks at restitution 0.1 (damping ratio 0.59): the dashpots act with the last
+  // velocities, so they stiffen the linearised step by 2 c_n / dt per contact. The estimate
+  // follows the dense eigensolve with them, and lies well above the exact value without them
+  // (the bound of any estimate that leaves them out, which would pass steps they make chatter).
+  Scene sc = testing::quickScene(150, 0.5, 0.02, 1.0);
+  sc.preshear_strain = 0;
+  sc.integrator = IntegratorKind::Inertial;
+  sc.density = 1000;
+  sc.restitution = 0.1;
+  Simulation sim(sc);
+  sim.finishPreparation();
+  sim.advance(300);
+  const double exact = denseDtLambdaMax(sim), estimate = explicitStability(sim, 100).dtLambda;
+  EXPECT_LE(estimate, exact * (1 + 1e-9));
+  EXPECT_GT(estimate, 0.90 * exact);
+  EXPECT_GT(estimate, 1.3 * denseDtLambdaMax(sim, false)) << "the dashpots' share";
 }
 
 TEST(Guards, StabilityGuardSeesAnUnstableTopWall) {
@@ -291,7 +323,9 @@ TEST(Guards, BinaryStopsAFailingRunWithExitCode3AndNamesTheLastCheckpoint) {
 TEST(Guards, BinaryStopsAnUnstableTimeStepWithExitCode3) {
   const std::string dir = cli::scratchDir("guard_dt");
   const std::string preset = dir + "/chatter.json";
-  cli::writeFile(preset, R"({"N": 150, "mu_p": 0.5, "J": 0.05, "strain": 1, "dt_factor": 0.8, "max_affine_step": 100,
+  cli::writeFile(
+      preset,
+      R"({"N": 150, "mu_p": 0.5, "J": 0.05, "strain": 1, "dt_factor": 0.8, "max_affine_step": 100,
     "preparation": "direct", "initial_phi": 0.78, "seed": 3, "sample_every": 0.01,
     "transient_block": 0.1, "error_block": 0.05, "bulk_margin": 1.5})");
   const cli::Result r = cli::run({"run", preset, "--out", dir + "/out", "--threads", "1"});

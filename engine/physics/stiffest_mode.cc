@@ -10,9 +10,18 @@
 namespace shearlab {
 
 namespace {
+// A contact's normal stiffness in the linearised step: k_n, plus its dashpot's 2 c_n / dt.
+double normalStiffness(const Particles& p, size_t i, size_t j, double kn,
+                       const NormalDashpots& dashpots) {
+  if (!(dashpots.zeta > 0) || !p.isFree(i) || !p.isFree(j)) return kn;
+  const double mi = diskMass(dashpots.density, p.R[i]), mj = diskMass(dashpots.density, p.R[j]);
+  return kn + 2 * normalDamping(dashpots.zeta, kn, reducedMass(mi, mj)) / dashpots.dt;
+}
+
 // The largest diagonal entry of D^-1/2 K D^-1/2: k_n b_n^2 + k_t b_t^2 per degree of freedom.
 double largestDiagonal(const State& s, const NeighborList& nl, const ContactLaw& law,
-                       const ModeWeights& weights, bool friction, std::vector<double>& diagonal) {
+                       const ModeWeights& weights, bool friction, const NormalDashpots& dashpots,
+                       std::vector<double>& diagonal) {
   const Particles& p = s.p;
   const size_t n = p.size(), wall = 3 * n;
   const auto topWall = static_cast<uint8_t>(Kind::TopWall);
@@ -26,13 +35,14 @@ double largestDiagonal(const State& s, const NeighborList& nl, const ContactLaw&
       const size_t j = static_cast<size_t>(pk.partner);
       const double yi = p.kind[i] == topWall ? ww : wt[i], yj = p.kind[j] == topWall ? ww : wt[j];
       const double kt = friction && !pk.sliding ? law.kt : 0.0;
+      const double kn = normalStiffness(p, i, j, law.kn, dashpots);
       const double nx2 = pk.nx * pk.nx, ny2 = pk.ny * pk.ny;
       const size_t iy = p.kind[i] == topWall ? wall : 3 * i + 1;
       const size_t jy = p.kind[j] == topWall ? wall : 3 * j + 1;
-      diagonal[3 * i] += wt[i] * wt[i] * (law.kn * nx2 + kt * ny2);
-      diagonal[3 * j] += wt[j] * wt[j] * (law.kn * nx2 + kt * ny2);
-      diagonal[iy] += yi * yi * (law.kn * ny2 + kt * nx2);
-      diagonal[jy] += yj * yj * (law.kn * ny2 + kt * nx2);
+      diagonal[3 * i] += wt[i] * wt[i] * (kn * nx2 + kt * ny2);
+      diagonal[3 * j] += wt[j] * wt[j] * (kn * nx2 + kt * ny2);
+      diagonal[iy] += yi * yi * (kn * ny2 + kt * nx2);
+      diagonal[jy] += yj * yj * (kn * ny2 + kt * nx2);
       diagonal[3 * i + 2] += kt * p.R[i] * p.R[i] * wr[i] * wr[i];
       diagonal[3 * j + 2] += kt * p.R[j] * p.R[j] * wr[j] * wr[j];
     }
@@ -63,7 +73,7 @@ void fillDragWeights(const State& s, bool rotation, double wallDrag, double rho,
 
 void iterateStiffestMode(const State& s, const NeighborList& nl, const ContactLaw& law,
                          const ModeWeights& weights, int warmIterations, int coldIterations,
-                         StiffestMode& mode) {
+                         StiffestMode& mode, const NormalDashpots& dashpots) {
   const Particles& p = s.p;
   const bool friction = law.friction() && nl.xi.size() == nl.pairs.size();
   const size_t n = p.size(), wall = 3 * n;
@@ -103,7 +113,7 @@ void iterateStiffestMode(const State& s, const NeighborList& nl, const ContactLa
   mode.lambda = 0;
   mode.wallShare = 0;
   mode.friction = friction;
-  mode.diagonal = largestDiagonal(s, nl, law, weights, friction, mode.diagonals);
+  mode.diagonal = largestDiagonal(s, nl, law, weights, friction, dashpots, mode.diagonals);
   for (int it = 0; it < iterations; ++it) {
     double norm = 0;
     for (double x : v) norm += x * x;
@@ -125,7 +135,8 @@ void iterateStiffestMode(const State& s, const NeighborList& nl, const ContactLa
         const size_t j = static_cast<size_t>(pk.partner);
         const double ddx = wt[j] * v[3 * j] - wt[i] * v[3 * i], ddy = dy(j) - dy(i);
         const double dn = ddx * pk.nx + ddy * pk.ny;
-        double fx = law.kn * dn * pk.nx, fy = law.kn * dn * pk.ny;
+        const double kn = normalStiffness(p, i, j, law.kn, dashpots);
+        double fx = kn * dn * pk.nx, fy = kn * dn * pk.ny;
         if (friction && !pk.sliding) {
           const double ds = -ddx * pk.ny + ddy * pk.nx -
                             (p.R[j] * wr[j] * v[3 * j + 2] + p.R[i] * wr[i] * v[3 * i + 2]);

@@ -34,13 +34,22 @@ struct StiffestMode {
   std::vector<double> work, gradient, diagonals;
 };
 
+// The inertial step's normal dashpots (between free disks; inertial_integrator.cc) act with
+// the last velocities: in its linearisation each adds 2 c_n / dt to its contact's normal
+// stiffness, so that dt lambda_max < 2 stays the bound (dt^2 K + 2 c_n dt < 4 m + 2 c_d dt).
+struct NormalDashpots {
+  double zeta = 0;     // damping ratio; 0: none
+  double density = 0;  // the disks' mass per area
+  double dt = 1;
+};
+
 // `mode.vector` is the start, refined by `warmIterations`; a fixed random start, refined by
 // `coldIterations`, replaces it when its size or friction does not fit (tangential springs
 // appearing at the shear's start) or it is zero (a state without contacts). On return it
 // holds the last iterate. The estimate is reproducible: it depends on the state and start only.
 void iterateStiffestMode(const State& s, const NeighborList& nl, const ContactLaw& law,
                          const ModeWeights& weights, int warmIterations, int coldIterations,
-                         StiffestMode& mode);
+                         StiffestMode& mode, const NormalDashpots& dashpots = {});
 
 // The weights of the drags: c_d per translation, (4/3) c_d R^2 per rotation when disks
 // rotate, wallDrag for the top wall (0: held). With disks of density rho > 0 (the inertial

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/physics/drag.h"
+#include "engine/physics/inertia.h"
 #include "engine/physics/prepare.h"
 #include "engine/physics/simulation.h"
 #include "engine/physics/stiffest_mode.h"
@@ -190,8 +191,12 @@ StabilityEstimate explicitStability(const Simulation& sim, int iterations) {
   const bool wallMoves = (sim.shearing() && !sim.inPreshear()) || sim.phase() == Phase::Relax;
   const bool friction = law.friction() && nl.xi.size() == nl.pairs.size();
   const ModeWeights w = dragWeights(s, friction, wallMoves ? s.walls.drag : 0.0, rho, dt);
+  const double restitution = sim.scene().restitution;
+  const NormalDashpots dashpots = rho > 0 && restitution < 1
+                                      ? NormalDashpots{dampingRatio(restitution), rho, dt}
+                                      : NormalDashpots{};
   StiffestMode mode;
-  iterateStiffestMode(s, nl, law, w, iterations, iterations, mode);
+  iterateStiffestMode(s, nl, law, w, iterations, iterations, mode, dashpots);
   return {mode.lambda * dt, mode.wallShare};
 }
 

@@ -16,7 +16,8 @@ std::optional<std::string> checkStep(const Simulation& sim);
 std::optional<std::string> checkState(const Simulation& sim);
 
 // Linear stability of the explicit overdamped step. Beyond dt lambda_max = 2 (lambda_max: the
-// stiffest mode of the drag-weighted stiffness of the contact network and the top wall) the
+// stiffest mode of the drag-weighted stiffness of the contact network and the top wall; in
+// the inertial step the masses join the drags and the dashpots the stiffness) the
 // contacts chatter: bounded by contacts opening, so no NaN and no overlap guard catches it,
 // but every observable is wrong. Estimated by power iteration over the current contacts.
 struct StabilityEstimate {
