@@ -32,6 +32,9 @@ add_library(shearlab_engine STATIC
 target_include_directories(shearlab_engine PUBLIC ${PROJECT_SOURCE_DIR})
 # sqrt without the errno branch and call: the results are the same bits.
 target_compile_options(shearlab_engine PRIVATE -fno-math-errno)
+# The force pass's two kernels inline one contact law and must give the same bits: no fma
+# contraction (GCC's default with -march=native), which could differ between the copies.
+set_source_files_properties(physics/contacts.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_link_libraries(shearlab_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 target_compile_definitions(shearlab_engine PUBLIC SHEARLAB_VERSION="${PROJECT_VERSION}")
 

@@ -1,13 +1,14 @@
 // The force pass's two ways through the pairs (contacts.h PairPass): the per-disk kernel and
 // the listed one, which lists the touching pairs branch-free first, give the same bits (forces,
 // torques, contact states, powers, virial) on walls and in a Lees-Edwards box, with and
-// without friction, while contacts form and open; so the automatic choice, made per thread,
-// leaves the pass thread-count invariant to the bit; both sum a Lees-Edwards box's contact
-// virial.
+// without friction, with and without the previous step's velocities, on one thread and two,
+// while contacts form and open; so the automatic choice, made per thread, leaves the pass
+// thread-count invariant to the bit; both sum a Lees-Edwards box's contact virial.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <random>
 
 #include "test_support.h"
@@ -44,34 +45,41 @@ Jittered jitteredState(double mu, BoundaryKind boundary) {
   return j;
 }
 
-ContactPower forcePass(Jittered& j, PairPass pass, int threads = 1) {
+ContactPower forcePass(Jittered& j, PairPass pass, int threads = 1, bool previousValid = true) {
   ContactPower power;
-  computeContactForces(j.state, j.neighbors, j.law, j.dt, true, power, threads, nullptr, pass);
+  computeContactForces(j.state, j.neighbors, j.law, j.dt, previousValid, power, threads, nullptr,
+                       pass);
   return power;
+}
+
+// Bit for bit (EXPECT_EQ on doubles would let -0 pass for +0 and fail on NaN).
+template <typename T>
+bool sameBits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+bool sameBits(double a, double b) {
+  return std::memcmp(&a, &b, sizeof a) == 0;
 }
 
 // Every number the pass writes, bit for bit.
 void expectSameBits(const Jittered& a, const Jittered& b, const ContactPower& pa,
                     const ContactPower& pb) {
-  EXPECT_EQ(a.state.p.fx, b.state.p.fx);
-  EXPECT_EQ(a.state.p.fy, b.state.p.fy);
-  EXPECT_EQ(a.state.p.tq, b.state.p.tq);
-  EXPECT_EQ(a.neighbors.xi, b.neighbors.xi);
-  EXPECT_EQ(pa.normal, pb.normal);
-  EXPECT_EQ(pa.sliding, pb.sliding);
-  EXPECT_EQ(pa.rolling, pb.rolling);
+  EXPECT_TRUE(sameBits(a.state.p.fx, b.state.p.fx));
+  EXPECT_TRUE(sameBits(a.state.p.fy, b.state.p.fy));
+  EXPECT_TRUE(sameBits(a.state.p.tq, b.state.p.tq));
+  EXPECT_TRUE(sameBits(a.neighbors.xi, b.neighbors.xi));
+  EXPECT_TRUE(sameBits(pa.normal, pb.normal));
+  EXPECT_TRUE(sameBits(pa.sliding, pb.sliding));
+  EXPECT_TRUE(sameBits(pa.rolling, pb.rolling));
   ASSERT_EQ(a.neighbors.pairs.size(), b.neighbors.pairs.size());
   for (size_t k = 0; k < a.neighbors.pairs.size(); ++k) {
     const PairState &x = a.neighbors.pairs[k], &y = b.neighbors.pairs[k];
-    ASSERT_TRUE(x.fn == y.fn && x.nx == y.nx && x.ny == y.ny && x.sliding == y.sliding)
+    ASSERT_TRUE(sameBits(x.fn, y.fn) && sameBits(x.nx, y.nx) && sameBits(x.ny, y.ny) &&
+                x.sliding == y.sliding)
         << "pair " << k;
   }
-  if (std::isnan(a.neighbors.virialX)) {
-    EXPECT_TRUE(std::isnan(b.neighbors.virialX));
-  } else {
-    EXPECT_EQ(a.neighbors.virialX, b.neighbors.virialX);
-    EXPECT_EQ(a.neighbors.virialY, b.neighbors.virialY);
-  }
+  EXPECT_TRUE(sameBits(a.neighbors.virialX, b.neighbors.virialX));
+  EXPECT_TRUE(sameBits(a.neighbors.virialY, b.neighbors.virialY));
 }
 
 TEST(PairPasses, ListedKernelGivesThePerDiskBits) {
@@ -83,6 +91,11 @@ TEST(PairPasses, ListedKernelGivesThePerDiskBits) {
       const ContactPower pa = forcePass(a, PairPass::PerDisk);
       const ContactPower pb = forcePass(b, PairPass::Listed);
       expectSameBits(a, b, pa, pb);
+      Jittered two = start;  // each thread's rows listed
+      expectSameBits(a, two, pa, forcePass(two, PairPass::Listed, 2));
+      Jittered coldA = start, coldB = start;  // no previous step's velocities: no lagged power
+      const ContactPower ca = forcePass(coldA, PairPass::PerDisk, 1, false);
+      expectSameBits(coldA, coldB, ca, forcePass(coldB, PairPass::Listed, 1, false));
       int opened = 0, formed = 0, formedAcrossX = 0, formedAcrossY = 0, sliding = 0;
       const auto& before = start.neighbors.pairs;
       const auto& after = a.neighbors.pairs;
@@ -140,22 +153,6 @@ TEST(PairPasses, BothKernelsSumTheContactVirialInALeesEdwardsBox) {
     forcePass(walls, pass);
     EXPECT_TRUE(std::isnan(walls.neighbors.virialY));
   }
-}
-
-TEST(PairPasses, ListedKernelIsThreadCountInvariantToTheBit) {
-  const Jittered start = jitteredState(0.5, BoundaryKind::LeesEdwards);
-  Jittered one = start, two = start;
-  const ContactPower p1 = forcePass(one, PairPass::Listed, 1);
-  const ContactPower p2 = forcePass(two, PairPass::Listed, 2);
-  EXPECT_EQ(one.state.p.fx, two.state.p.fx);
-  EXPECT_EQ(one.state.p.fy, two.state.p.fy);
-  EXPECT_EQ(one.state.p.tq, two.state.p.tq);
-  EXPECT_EQ(one.neighbors.xi, two.neighbors.xi);
-  EXPECT_EQ(p1.normal, p2.normal);
-  EXPECT_EQ(p1.sliding, p2.sliding);
-  EXPECT_EQ(p1.rolling, p2.rolling);
-  EXPECT_EQ(one.neighbors.virialX, two.neighbors.virialX);
-  EXPECT_EQ(one.neighbors.virialY, two.neighbors.virialY);
 }
 
 TEST(PairPasses, AutomaticChoiceMadePerThreadKeepsTheBits) {

@@ -148,14 +148,16 @@ __attribute__((always_inline)) inline bool pairLaw(const Kernel& K, int32_t k, c
 // A cell row's pairs write the row's own forces (fx) and, for partners in the row above, that
 // row's carry arrays. No two rows write the same memory, so rows run in any order on any
 // number of threads, and every force is summed in the same order: results do not depend on
-// the thread count. Both kernels visit a row's pairs in the same order and add each force
-// where it goes at once (a disk's partners in its row follow it, so nothing is added to a
-// disk after its own pairs but its carry): they give the same bits.
+// the thread count. Both kernels visit a row's pairs in ascending order, skip only those the
+// contact law leaves alone, and make the same updates for each in the same order: they give
+// the same bits (for finite values; compiled without contracting a * b + c into an fma, which
+// the two inlined copies of the law might do differently: engine/CMakeLists.txt).
 
 // The per-disk kernel: for each disk, its pairs in its own row, then those in the row above.
 // Whether a pair touches, and how many pairs a disk has, are branches that follow the contact
-// network; a branch predictor learns them up to ~20,000 pairs (docs/benchmarks.md "What the
-// jump is", "The listed kernel"), and then this kernel is the fastest.
+// network; a branch predictor learns them up to ~10,000 pairs (docs/benchmarks.md "What the
+// jump is"), and then this kernel is the fastest: in the step, up to ~20,000 ("The listed
+// kernel").
 template <bool Friction, bool Lagged, bool Virial>
 void perDiskRow(const Kernel K, int32_t begin, int32_t end, RowSums& rowSums) {
   RowSums sums;
@@ -223,7 +225,9 @@ void listedRow(const Kernel K, int32_t begin, int32_t end, RowSums& rowSums, Row
     const double dy = y[j] - y[i] + pk.imageY * K.H;
     const double rc = R[i] + R[j];
     listed[n] = k;
-    n += static_cast<int32_t>((dx * dx + dy * dy < rc * rc) | (pk.fn > 0));
+    // Not ">=", as pairLaw tests it: a NaN distance is listed too, so that both kernels
+    // spread it alike.
+    n += static_cast<int32_t>(!(dx * dx + dy * dy >= rc * rc) | (pk.fn > 0));
   }
   for (int32_t a = 0; a < n; ++a) {
     const int32_t k = listed[a];
@@ -318,7 +322,8 @@ void computeT(State& s, NeighborList& nl, const ContactLaw& law, double dt, bool
     const auto [first, last] = rowShare(rows, t, T);
     // By this thread's pairs: both kernels give the same bits, so the choice is free to
     // follow what this core's branch predictor has to learn.
-    const size_t chunkPairs = nl.start[nl.rowStart[last]] - nl.start[nl.rowStart[first]];
+    const size_t chunkPairs =
+        first < last ? nl.start[nl.rowStart[last]] - nl.start[nl.rowStart[first]] : 0;
     const bool listedChunk =
         pass == PairPass::Listed || (pass == PairPass::Automatic && chunkPairs >= kListedPassPairs);
     for (int r = first; r < last; ++r) {
