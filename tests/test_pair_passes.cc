@@ -55,7 +55,9 @@ ContactPower forcePass(Jittered& j, PairPass pass, int threads = 1, bool previou
 // Bit for bit (EXPECT_EQ on doubles would let -0 pass for +0 and fail on NaN).
 template <typename T>
 bool sameBits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+  // (memcmp of an empty vector's null data would be undefined)
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
 }
 bool sameBits(double a, double b) {
   return std::memcmp(&a, &b, sizeof a) == 0;
