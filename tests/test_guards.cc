@@ -202,9 +202,9 @@ double denseDtLambdaMax(const Simulation& sim, bool dashpots = true) {
     return p.isFree(dof / 3) && (dof % 3 < 2 || law.friction());
   };
   for (int i = 0; i < n; ++i) {
-    const double m = 2 * rho * M_PI * p.R[i] * p.R[i] / dt;
+    const double m = 2 * diskMass(rho, p.R[i]) / dt, I = 2 * diskMomentOfInertia(rho, p.R[i]) / dt;
     drag.segment(3 * i, 3) << translationalDrag() + m, translationalDrag() + m,
-        rotationalDrag(p.R[i]) + 0.5 * m * p.R[i] * p.R[i];
+        rotationalDrag(p.R[i]) + I;
   }
   drag[wall] = s.walls.drag;
   for (int i = 0; i + 1 < static_cast<int>(nl.start.size()); ++i)
@@ -225,8 +225,8 @@ double denseDtLambdaMax(const Simulation& sim, bool dashpots = true) {
       };
       double kn = law.kn;
       if (zeta > 0 && p.isFree(i) && p.isFree(j)) {
-        const double mi = rho * M_PI * p.R[i] * p.R[i], mj = rho * M_PI * p.R[j] * p.R[j];
-        kn += 2 * 2 * zeta * std::sqrt(law.kn * mi * mj / (mi + mj)) / dt;
+        const double mEff = reducedMass(diskMass(rho, p.R[i]), diskMass(rho, p.R[j]));
+        kn += 2 * normalDamping(zeta, law.kn, mEff) / dt;
       }
       add(row(pk.nx, pk.ny, false), kn);
       if (law.friction() && !pk.sliding) add(row(-pk.ny, pk.nx, true), law.kt);
