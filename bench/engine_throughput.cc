@@ -49,6 +49,14 @@ void BM_SizeScaling(benchmark::State& state) {
   state.counters["particle_steps_per_s"] = benchmark::Counter(
       grains * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["pairs_per_grain"] = static_cast<double>(sim->neighbors().pairCount()) / grains;
+  // The listed kernel's near pairs (near_pairs.h): how often they were listed, and how many
+  // there are for each touching pair.
+  double listings = 0, near = 0, touching = 0;
+  for (const NearPairs& np : sim->neighbors().near)
+    listings += static_cast<double>(np.listings), near += static_cast<double>(np.pairs.size());
+  for (const PairState& pk : sim->neighbors().pairs) touching += pk.fn > 0;
+  state.counters["near_listings_per_step"] = listings / static_cast<double>(state.iterations());
+  state.counters["near_per_touching"] = touching > 0 ? near / touching : 0.0;
 }
 BENCHMARK(BM_SizeScaling)
     ->Arg(1000)

@@ -16,6 +16,7 @@ add_library(shearlab_engine STATIC
   physics/integrators.cc
   physics/lees_edwards.cc
   physics/lees_edwards_images.cc
+  physics/near_pairs.cc
   physics/neighbors.cc
   physics/observables.cc
   physics/prepare.cc

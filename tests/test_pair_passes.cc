@@ -3,13 +3,17 @@
 // torques, contact states, powers, virial) on walls and in a Lees-Edwards box, with and
 // without friction, with and without the previous step's velocities, on one thread and two,
 // while contacts form and open; so the automatic choice, made per thread, leaves the pass
-// thread-count invariant to the bit; both sum a Lees-Edwards box's contact virial.
+// thread-count invariant to the bit; both sum a Lees-Edwards box's contact virial. The listed
+// kernel keeps its near pairs (near_pairs.h) from pass to pass, and lists them again before a
+// pair it left out can touch: after a jump, a slide of the sheared seam or a narrower box.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <random>
+#include <utility>
 
 #include "test_support.h"
 
@@ -181,6 +185,239 @@ TEST(PairPasses, AutomaticChoiceMadePerThreadKeepsTheBits) {
   int touching = 0;
   for (const PairState& pk : one.neighbors.pairs) touching += pk.fn > 0;
   EXPECT_GT(touching, 2 * kSide * kSide) << "a dense packing, not a sparse one";
+}
+
+// Moves both copies alike between passes, as a run's steps would: a random non-affine step of
+// `jitter` D per free disk and an affine shear dS of all (x += dS y; the Lees-Edwards seam
+// slides by dS H with it).
+void moveAlike(Jittered& a, Jittered& b, std::mt19937& rng, double jitter, double dS) {
+  std::normal_distribution<double> gauss(0.0, jitter);
+  for (size_t i = 0; i < a.state.p.size(); ++i) {
+    const bool free = a.state.p.isFree(i);
+    const double dx = dS * a.state.p.y[i] + (free ? gauss(rng) : 0.0);
+    const double dy = free ? gauss(rng) : 0.0;
+    for (Jittered* j : {&a, &b}) j->state.p.x[i] += dx, j->state.p.y[i] += dy;
+  }
+  for (Jittered* j : {&a, &b}) {
+    j->state.strain += dS;
+    if (j->neighbors.periodicY) j->state.walls.topShift += dS * j->state.walls.gap();
+  }
+}
+
+int64_t listings(const Jittered& j) {
+  int64_t n = 0;
+  for (const NearPairs& near : j.neighbors.near) n += near.listings;
+  return n;
+}
+
+// Pairs that touch after a pass and did not before it.
+int formedContacts(const std::vector<PairState>& before, const std::vector<PairState>& after) {
+  int formed = 0;
+  for (size_t k = 0; k < after.size(); ++k) formed += before[k].fn == 0 && after[k].fn > 0;
+  return formed;
+}
+
+TEST(PairPasses, ListedKernelKeepsItsNearPairsAndTheBitsFromPassToPass) {
+  constexpr int kPasses = 60;
+  for (BoundaryKind boundary : {BoundaryKind::Walls, BoundaryKind::LeesEdwards})
+    for (int threads : {1, 2}) {
+      SCOPED_TRACE(::testing::Message() << "boundary " << int(boundary) << " threads " << threads);
+      Jittered a = jitteredState(0.5, boundary), b = a;
+      std::mt19937 rng(5);
+      int formed = 0;
+      for (int pass = 0; pass < kPasses; ++pass) {
+        const std::vector<PairState> before = a.neighbors.pairs;
+        const ContactPower pa = forcePass(a, PairPass::PerDisk, threads);
+        const ContactPower pb = forcePass(b, PairPass::Listed, threads);
+        expectSameBits(a, b, pa, pb);
+        if (::testing::Test::HasFailure()) return;
+        formed += formedContacts(before, a.neighbors.pairs);
+        moveAlike(a, b, rng, 3e-4, 1e-3);
+      }
+      EXPECT_GT(formed, 100) << "contacts must keep forming";
+      // Kept for several passes, and listed again as the disks moved.
+      EXPECT_GE(listings(b), 3 * threads);
+      EXPECT_LE(listings(b), kPasses * threads / 3);
+    }
+}
+
+TEST(PairPasses, NearPairsMarginFollowsTheMotion) {
+  // Lists outrun within a few passes widen their margin up to a quarter of the skin; lists
+  // held for many passes narrow it.
+  Jittered a = jitteredState(0.5, BoundaryKind::Walls), b = a;
+  std::mt19937 rng(9);
+  const double skin = a.neighbors.skin;
+  const auto margin = [&] { return b.neighbors.near.at(0).margin(); };
+  forcePass(b, PairPass::Listed);
+  const double first = margin();
+  EXPECT_LT(first, 0.25 * skin);
+  for (int pass = 0; pass < 30; ++pass) {
+    moveAlike(a, b, rng, 2e-3, 0.0);
+    forcePass(b, PairPass::Listed);
+  }
+  EXPECT_EQ(margin(), 0.25 * skin) << "widened to its limit";
+  for (int pass = 0; pass < 60; ++pass) {
+    moveAlike(a, b, rng, 0.0, 1.4e-3);  // about 40 passes to outrun a quarter skin
+    forcePass(b, PairPass::Listed);
+  }
+  EXPECT_LT(margin(), 0.25 * skin) << "narrowed";
+  EXPECT_GE(margin(), first) << "not below what the motion asks";
+}
+
+// Copies whose near pairs have been listed and then held for a few passes.
+std::pair<Jittered, Jittered> settledCopies(BoundaryKind boundary, int threads) {
+  Jittered a = jitteredState(0.5, boundary), b = a;
+  std::mt19937 rng(7);
+  for (int pass = 0; pass < 5; ++pass) {
+    forcePass(a, PairPass::PerDisk, threads), forcePass(b, PairPass::Listed, threads);
+    moveAlike(a, b, rng, 1e-5, 0.0);
+  }
+  EXPECT_EQ(listings(b), threads) << "the test means held lists";
+  return {a, b};
+}
+
+// One more pass on both after `change`, which must make some pair touch; on threads, one list
+// or more listed again.
+void expectCaught(std::pair<Jittered, Jittered> copies, int threads,
+                  const std::function<void(Jittered&)>& change, bool forms = true) {
+  auto& [a, b] = copies;
+  const int64_t before = listings(b);
+  change(a), change(b);
+  const std::vector<PairState> pairs = a.neighbors.pairs;
+  const ContactPower pa = forcePass(a, PairPass::PerDisk, threads);
+  const ContactPower pb = forcePass(b, PairPass::Listed, threads);
+  if (forms) {
+    EXPECT_GT(formedContacts(pairs, a.neighbors.pairs), 0);
+  }
+  expectSameBits(a, b, pa, pb);
+  EXPECT_GT(listings(b), before) << "listed again";
+}
+
+// A pair 0.02-0.1 D apart, and one of its free disks moved so that the pair overlaps by 1e-3.
+// pick(i, k, dx, dy), for owner i, pair k and their separation, says which disk moves: 0 this
+// pair is not the one, 1 the owner, 2 the partner.
+struct Jump {
+  int32_t disk = -1;
+  double dx = 0, dy = 0;
+};
+Jump findJump(const Jittered& a, const std::function<int(int32_t, int32_t, double, double)>& pick) {
+  const NeighborList& nl = a.neighbors;
+  const Particles& p = a.state.p;
+  const WallState& w = a.state.walls;
+  for (int32_t i = 0; i + 1 < static_cast<int32_t>(nl.start.size()); ++i)
+    for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
+      const PairState& pk = nl.pairs[k];
+      const int32_t j = pk.partner;
+      const double dx = p.x[j] - p.x[i] + pk.image * a.state.Lx + pk.imageY * w.topShift;
+      const double dy = p.y[j] - p.y[i] + pk.imageY * w.gap();
+      const double dist = std::hypot(dx, dy), gap = dist - p.R[i] - p.R[j];
+      if (gap < 0.02 || gap > 0.1) continue;
+      const int mover = pick(i, k, dx, dy);
+      if (mover == 0 || !p.isFree(mover == 1 ? i : j)) continue;
+      const double by = (mover == 1 ? 1 : -1) * (gap + 1e-3) / dist;
+      return {mover == 1 ? i : j, by * dx, by * dy};
+    }
+  return {};
+}
+
+void expectJumpCaught(
+    BoundaryKind boundary, int threads,
+    const std::function<int(const Jittered&, int32_t, int32_t, double, double)>& pick) {
+  auto copies = settledCopies(boundary, threads);
+  const Jittered& a = copies.first;
+  const Jump jump = findJump(
+      a, [&](int32_t i, int32_t k, double dx, double dy) { return pick(a, i, k, dx, dy); });
+  ASSERT_GE(jump.disk, 0);
+  expectCaught(copies, threads, [&](Jittered& j) {
+    j.state.p.x[jump.disk] += jump.dx, j.state.p.y[jump.disk] += jump.dy;
+  });
+}
+
+int rowOf(const NeighborList& nl, int32_t disk) {
+  return static_cast<int>(std::upper_bound(nl.rowStart.begin(), nl.rowStart.end(), disk) -
+                          nl.rowStart.begin()) -
+         1;
+}
+
+TEST(PairPasses, NearPairsAreListedAgainBeforeALeftOutPairTouches) {
+  {
+    SCOPED_TRACE("a disk jumps onto a neighbour");
+    expectJumpCaught(BoundaryKind::Walls, 1,
+                     [](const Jittered&, int32_t, int32_t, double, double) { return 1; });
+  }
+  {
+    SCOPED_TRACE("a disk jumps straight down onto a neighbour");
+    expectJumpCaught(BoundaryKind::Walls, 1,
+                     [](const Jittered&, int32_t, int32_t, double dx, double dy) {
+                       return std::abs(dx) < 0.1 * std::abs(dy) ? 2 : 0;
+                     });
+  }
+  {
+    // Two threads: the lower rows' list must watch the row above its own, the upper thread's.
+    SCOPED_TRACE("a disk of the upper thread's first row jumps onto the lower thread's");
+    expectJumpCaught(
+        BoundaryKind::Walls, 2, [](const Jittered& a, int32_t i, int32_t k, double, double) {
+          const NeighborList& nl = a.neighbors;
+          const int boundary = rowShare(static_cast<int>(nl.rows()), 1, 2).end;
+          return rowOf(nl, i) == boundary - 1 && rowOf(nl, nl.pairs[k].partner) == boundary ? 2 : 0;
+        });
+  }
+  {
+    // The upper thread's top row reaches row 0 across the seam, the lower thread's rows.
+    SCOPED_TRACE("a disk of row 0 jumps onto the top row across the sheared seam");
+    expectJumpCaught(
+        BoundaryKind::LeesEdwards, 2, [](const Jittered& a, int32_t, int32_t k, double, double) {
+          const NeighborList& nl = a.neighbors;
+          return nl.pairs[k].imageY != 0 && rowOf(nl, nl.pairs[k].partner) == 0 ? 2 : 0;
+        });
+  }
+  {
+    // The jump's contact is made by a per-disk pass, then the disk jumps back: the list did
+    // not see that pass, so it is listed again and holds the contact, which the pass opens.
+    SCOPED_TRACE("a contact made in a pass the list did not see");
+    auto copies = settledCopies(BoundaryKind::Walls, 1);
+    const Jump jump = findJump(copies.first, [](int32_t, int32_t, double, double) { return 1; });
+    ASSERT_GE(jump.disk, 0);
+    for (Jittered* j : {&copies.first, &copies.second}) {
+      j->state.p.x[jump.disk] += jump.dx, j->state.p.y[jump.disk] += jump.dy;
+      forcePass(*j, PairPass::PerDisk);
+      j->state.p.x[jump.disk] -= jump.dx, j->state.p.y[jump.disk] -= jump.dy;
+    }
+    expectCaught(
+        copies, 1, [](Jittered&) {}, false);
+  }
+  {
+    SCOPED_TRACE("the sheared seam slides by 0.1 D, no disk moving");
+    expectCaught(settledCopies(BoundaryKind::LeesEdwards, 1), 1,
+                 [](Jittered& j) { j.state.walls.topShift += 0.1; });
+  }
+  {
+    SCOPED_TRACE("the Lees-Edwards box narrows by 0.05 D");
+    expectCaught(settledCopies(BoundaryKind::LeesEdwards, 1), 1,
+                 [](Jittered& j) { j.state.walls.yTop -= 0.05; });
+  }
+  {
+    // The per-disk kernel takes the NaN disk's every pair as touching and spreads NaN to its
+    // partners; so does the listed one, from a list made again.
+    SCOPED_TRACE("a disk's position turns NaN");
+    expectCaught(
+        settledCopies(BoundaryKind::Walls, 1), 1,
+        [](Jittered& j) {
+          for (size_t i = 0; i < j.state.p.size(); ++i)
+            if (j.state.p.isFree(i)) {
+              j.state.p.x[i] = NAN;
+              break;
+            }
+        },
+        false);
+  }
+  {
+    SCOPED_TRACE("an affine shear of 0.05");
+    expectCaught(settledCopies(BoundaryKind::Walls, 1), 1, [](Jittered& j) {
+      for (size_t i = 0; i < j.state.p.size(); ++i) j.state.p.x[i] += 0.05 * j.state.p.y[i];
+      j.state.strain += 0.05;
+    });
+  }
 }
 
 }  // namespace

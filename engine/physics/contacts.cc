@@ -42,7 +42,7 @@ inline double* pick(uintptr_t mask, double* a, double* b) {
                                    (reinterpret_cast<uintptr_t>(b) & ~mask));
 }
 
-// The disk i of a pair: read once per disk by the per-disk kernel, once per listed pair by the
+// The disk i of a pair: read once per disk by the per-disk kernel, once per near pair by the
 // listed one.
 struct Owner {
   double x, y, R, vx, vy, spin;  // spin: R w (friction only)
@@ -156,8 +156,8 @@ __attribute__((always_inline)) inline bool pairLaw(const Kernel& K, int32_t k, c
 // The per-disk kernel: for each disk, its pairs in its own row, then those in the row above.
 // Whether a pair touches, and how many pairs a disk has, are branches that follow the contact
 // network; a branch predictor learns them up to ~10,000 pairs (docs/benchmarks.md "What the
-// jump is"), and then this kernel is the fastest: in the step, up to ~20,000 ("The listed
-// kernel").
+// jump is"), and then this kernel is the fastest: in the step, up to ~18,000 ("Near
+// pairs").
 template <bool Friction, bool Lagged, bool Virial>
 void perDiskRow(const Kernel K, int32_t begin, int32_t end, RowSums& rowSums) {
   RowSums sums;
@@ -188,17 +188,12 @@ void perDiskRow(const Kernel K, int32_t begin, int32_t end, RowSums& rowSums) {
   rowSums = sums;
 }
 
-// Per thread, reused from row to row: the listed pairs.
-struct RowScratch {
-  std::vector<int32_t> listed;
-};
-
-// The listed kernel, for systems too large for the predictor to learn: two flat passes over
-// the row's pairs. The first, branch-free, lists the pairs that touch or did (the others have
-// nothing to do); the second runs the contact law on those, its sliding outcome without
-// branches; there the branch on touching nearly always says "in contact".
+// The listed kernel, for systems too large for the predictor to learn: the contact law on
+// the row's near pairs (near_pairs.h: those that touch or may soon), its sliding outcome
+// without branches; there the branch on touching nearly always says "in contact".
 template <bool Friction, bool Lagged, bool Virial>
-void listedRow(const Kernel K, int32_t begin, int32_t end, RowSums& rowSums, RowScratch& scratch) {
+void listedRow(const Kernel K, int32_t begin, int32_t end, RowSums& rowSums,
+               const int32_t* __restrict listed, int32_t n) {
   RowSums sums;
   double* __restrict fx = K.fx;
   double* __restrict fy = K.fy;
@@ -207,27 +202,9 @@ void listedRow(const Kernel K, int32_t begin, int32_t end, RowSums& rowSums, Row
   const double* __restrict y = K.y;
   const double* __restrict R = K.R;
   const int32_t* __restrict owner = K.owner;
-  const PairState* pairs = K.pairs;  // not restrict: pairLaw writes them
   for (int32_t i = begin; i < end; ++i) {
     fx[i] = 0, fy[i] = 0;
     if (Friction) tq[i] = 0;
-  }
-  const int32_t first = K.start[begin], last = K.start[end];
-  if (scratch.listed.size() < static_cast<size_t>(last - first))
-    scratch.listed.resize(last - first);
-  int32_t* __restrict listed = scratch.listed.data();
-  int32_t n = 0;
-  for (int32_t k = first; k < last; ++k) {
-    const PairState& pk = pairs[k];
-    const int32_t i = owner[k], j = pk.partner;
-    // As pairLaw computes it (the image terms are exact zeros when absent).
-    const double dx = x[j] - x[i] + pk.image * K.Lx + pk.imageY * K.shift;
-    const double dy = y[j] - y[i] + pk.imageY * K.H;
-    const double rc = R[i] + R[j];
-    listed[n] = k;
-    // Not ">=", as pairLaw tests it: a NaN distance is listed too, so that both kernels
-    // spread it alike.
-    n += static_cast<int32_t>(!(dx * dx + dy * dy >= rc * rc) | (pk.fn > 0));
   }
   for (int32_t a = 0; a < n; ++a) {
     const int32_t k = listed[a];
@@ -317,8 +294,25 @@ void computeT(State& s, NeighborList& nl, const ContactLaw& law, double dt, bool
       previousValid
           ? (virial ? listedRow<Friction, true, true> : listedRow<Friction, true, false>)
           : (virial ? listedRow<Friction, false, true> : listedRow<Friction, false, false>);
+  const NearPairsFrame frame{p.x.data(),
+                             p.y.data(),
+                             p.R.data(),
+                             nl.pairs.data(),
+                             nl.start.data(),
+                             nl.owner.data(),
+                             nl.rowStart.data(),
+                             rows,
+                             nl.periodicY,
+                             s.Lx,
+                             K.shift,
+                             K.H,
+                             s.strain,
+                             nl.maxContactDistance,
+                             nl.forcePasses++};
+  // One list per member (a team never has more members than threads asked for).
+  const size_t members = static_cast<size_t>(std::max(threads, 1));
+  if (nl.near.size() < members) nl.near.resize(members);
   ThreadTeam::run(threads, [&](int t, int T) {
-    thread_local RowScratch scratch;
     const auto [first, last] = rowShare(rows, t, T);
     // By this thread's pairs: both kernels give the same bits, so the choice is free to
     // follow what this core's branch predictor has to learn.
@@ -326,10 +320,14 @@ void computeT(State& s, NeighborList& nl, const ContactLaw& law, double dt, bool
         first < last ? nl.start[nl.rowStart[last]] - nl.start[nl.rowStart[first]] : 0;
     const bool listedChunk =
         pass == PairPass::Listed || (pass == PairPass::Automatic && chunkPairs >= kListedPassPairs);
+    NearPairs& near = nl.near[t];
+    if (listedChunk && first < last) near.update(frame, first, last, nl.builds, nl.skin);
     for (int r = first; r < last; ++r) {
-      if (listedChunk)
-        listed(K, nl.rowStart[r], nl.rowStart[r + 1], rowSums[r], scratch);
-      else
+      if (listedChunk) {
+        const int32_t* rowNear = near.pairs.data() + near.rowBegin[r - first];
+        listed(K, nl.rowStart[r], nl.rowStart[r + 1], rowSums[r], rowNear,
+               near.rowBegin[r - first + 1] - near.rowBegin[r - first]);
+      } else
         perDisk(K, nl.rowStart[r], nl.rowStart[r + 1], rowSums[r]);
       if (r == first) continue;
       gatherRow<Friction>(K, nl.rowStart[r], nl.rowStart[r + 1]);

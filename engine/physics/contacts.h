@@ -75,12 +75,12 @@ inline ThreadTeam::Share rowShare(int rows, int t, int T) {
   return ThreadTeam::share(rows, T - 1 - t, T);
 }
 // How the pass walks the pairs (contacts.cc): disk by disk, fastest while the branch
-// predictor learns which pairs touch, or listing the touching pairs first, branch-free, for
-// more pairs than a predictor holds. Both give the same bits, so Automatic chooses per thread,
-// by the pairs of its rows (listed from kListedPassPairs: docs/benchmarks.md "The listed
-// kernel"); tests and benchmarks may force one.
+// predictor learns which pairs touch, or over a list of the pairs that touch or soon may
+// (near_pairs.h), for more pairs than a predictor holds. Both give the same bits, so
+// Automatic chooses per thread, by the pairs of its rows (listed from kListedPassPairs:
+// docs/benchmarks.md "Near pairs"); tests and benchmarks may force one.
 enum class PairPass { Automatic, PerDisk, Listed };
-inline constexpr size_t kListedPassPairs = 25000;
+inline constexpr size_t kListedPassPairs = 18000;
 void computeContactForces(State& s, NeighborList& nl, const ContactLaw& law, double dt,
                           bool previousValid, ContactPower& previous, int threads,
                           const RowReady* rowReady = nullptr, PairPass pass = PairPass::Automatic);

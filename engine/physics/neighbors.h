@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "engine/physics/near_pairs.h"
+
 #include "engine/physics/state.h"
 
 namespace shearlab {
@@ -44,6 +46,10 @@ class NeighborList {
   // stress from, summed in the pass (a pass of its own over the pairs cost a quarter of a
   // 30,000-disk step). Summed in a Lees-Edwards box (periodicY) only, NaN otherwise.
   double virialX = 0, virialY = 0;
+  // Per thread of the force pass, the pairs that may touch soon (near_pairs.h), listed again
+  // after each rebuild. Cleared when the list is read from a checkpoint (`builds` repeats).
+  std::vector<NearPairs> near;
+  int64_t forcePasses = 0;  // force passes run on this list, by either kernel
 
   // Reference of the last build for the displacement criterion.
   std::vector<double> x0, y0;

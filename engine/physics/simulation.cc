@@ -652,6 +652,7 @@ void Simulation::load(BinaryReader& in) {
   in.get(nl.maxContactDistance);
   in.get(nl.skin);
   in.get(nl.builds);
+  nl.near.clear();  // listed for the pairs this object held before
   in.get(law_);
   const bool hasWalls = in.read<uint8_t>() != 0;
   in.get(sedimentation_);
