@@ -319,7 +319,9 @@ void computeT(State& s, NeighborList& nl, const ContactLaw& law, double dt, bool
     const size_t chunkPairs =
         first < last ? nl.start[nl.rowStart[last]] - nl.start[nl.rowStart[first]] : 0;
     const bool listedChunk =
-        pass == PairPass::Listed || (pass == PairPass::Automatic && chunkPairs >= kListedPassPairs);
+        pass == PairPass::Listed ||
+        (pass == PairPass::Automatic &&
+         chunkPairs >= (Friction ? kListedPassPairs : kListedPassPairsFrictionless));
     NearPairs& near = nl.near[t];
     if (listedChunk && first < last) near.update(frame, first, last, nl.builds, nl.skin);
     for (int r = first; r < last; ++r) {

@@ -81,6 +81,8 @@ inline ThreadTeam::Share rowShare(int rows, int t, int T) {
 // docs/benchmarks.md "Near pairs"); tests and benchmarks may force one.
 enum class PairPass { Automatic, PerDisk, Listed };
 inline constexpr size_t kListedPassPairs = 18000;
+// Without friction the per-disk kernel has no sliding branch, and its predictor holds more.
+inline constexpr size_t kListedPassPairsFrictionless = 25000;
 void computeContactForces(State& s, NeighborList& nl, const ContactLaw& law, double dt,
                           bool previousValid, ContactPower& previous, int threads,
                           const RowReady* rowReady = nullptr, PairPass pass = PairPass::Automatic);
