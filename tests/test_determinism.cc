@@ -121,7 +121,7 @@ TEST(Determinism, StateOfAnotherFormatIsRefusedNamingBothFormats) {
   std::vector<char> saved = stateBytes(a);
   uint32_t current = 0;
   std::memcpy(&current, saved.data(), sizeof current);
-  const uint32_t older = current - 1;
+  const uint32_t older = current - 2;  // current - 1 is converted (test_inertial.cc)
   std::memcpy(saved.data(), &older, sizeof older);
   BinaryReader in(saved.data(), saved.size());
   try {

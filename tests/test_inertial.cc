@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 
 #include "engine/io/preset.h"
 #include "engine/physics/inertia.h"
@@ -204,6 +205,43 @@ TEST(Inertial, SampleBalanceClosesAcrossALiveTimeStepEdit) {
   EXPECT_GT(std::abs(s.dEkin_dt), 1e-6 * testing::inertialSampleScale(s))
       << "the kinetic energy must change";
   EXPECT_NEAR(testing::inertialSampleImbalance(s), 0.0, 1e-10);
+}
+
+TEST(Inertial, AFormat7StateIsConvertedAndSamplesAlike) {
+  // Format 7 stored the interval's summed kinetic energy change, format 8 the sum of each
+  // change over its step's dt. The same state written both ways gives the same next sample.
+  Scene sc = inertialScene(20.0, 0.5, 150, 1.0);
+  Simulation sim(sc);
+  sim.finishPreparation();
+  while (!sim.sampleDue()) sim.step();
+  sim.takeSample();
+  for (int64_t k = 0; k < sc.stepsPerSample() / 2; ++k) sim.step();
+  const double rate = sim.intervalSums().kineticRate;
+  ASSERT_NE(rate, 0.0);
+  BinaryWriter w;
+  sim.save(w);
+  const std::vector<char> format8 = w.bytes();
+  std::vector<char> format7 = format8;
+  // The sum's bytes, found by value (once), become format 7's; then the format number.
+  const double change = rate * sc.dt();
+  size_t found = 0, at = 0;
+  for (size_t k = 0; k + sizeof rate <= format7.size(); ++k)
+    if (std::memcmp(&format7[k], &rate, sizeof rate) == 0) ++found, at = k;
+  ASSERT_EQ(found, 1u);
+  std::memcpy(&format7[at], &change, sizeof change);
+  const uint32_t seven = 7;
+  std::memcpy(format7.data(), &seven, sizeof seven);
+  const auto nextSample = [&](const std::vector<char>& bytes) {
+    BinaryReader in(bytes.data(), bytes.size());
+    auto restored = Simulation::restore(sc, in, 1);
+    while (!restored->sampleDue()) restored->step();
+    return restored->takeSample();
+  };
+  const Sample s8 = nextSample(format8), s7 = nextSample(format7);
+  ASSERT_NE(s8.dEkin_dt, 0.0);
+  EXPECT_NEAR(s7.dEkin_dt, s8.dEkin_dt, 1e-12 * std::abs(s8.dEkin_dt));
+  EXPECT_EQ(s7.P_ext, s8.P_ext) << "the rest of the state read alike";
+  EXPECT_EQ(s7.E_kin, s8.E_kin);
 }
 
 TEST(Inertial, TinyStokesNumberFollowsTheOverdampedTrajectory) {

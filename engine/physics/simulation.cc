@@ -555,6 +555,8 @@ namespace {
 // 7: StepRecord::maxMove; 8: IntervalSums::kineticRate (was the energy change, over the
 // scene's current dt at the sample)
 constexpr uint32_t kStateFormat = 8;
+// Read and converted: the layout is the same, only the kinetic sum's meaning changed.
+constexpr uint32_t kConvertedStateFormat = 7;
 
 void putParticles(BinaryWriter& o, const Particles& p) {
   for (auto* a : {&p.x, &p.y, &p.R, &p.vx, &p.vy, &p.w, &p.theta, &p.fx, &p.fy, &p.tq}) o.put(*a);
@@ -625,11 +627,14 @@ void Simulation::save(BinaryWriter& o) const {
 }
 
 void Simulation::load(BinaryReader& in) {
-  if (const uint32_t format = in.read<uint32_t>(); format != kStateFormat)
+  const uint32_t format = in.read<uint32_t>();
+  if (format != kStateFormat && format != kConvertedStateFormat)
     throw CheckpointError("checkpoint state format " + std::to_string(format) +
                           (format < kStateFormat ? " (an older shearlab)" : " (a newer shearlab)") +
                           ": this shearlab reads format " + std::to_string(kStateFormat) +
-                          "; continue that run with the shearlab that wrote it, or start it again");
+                          " (and " + std::to_string(kConvertedStateFormat) +
+                          "); continue that run with the shearlab that wrote it, or start it "
+                          "again");
   const uint8_t phase = in.read<uint8_t>();
   if (phase > static_cast<uint8_t>(Phase::Done)) throw CheckpointError("corrupt checkpoint phase");
   phase_ = static_cast<Phase>(phase);
@@ -666,6 +671,9 @@ void Simulation::load(BinaryReader& in) {
   in.get(contactsLagged_);
   in.get(contactsAtSample_);
   in.get(interval_);
+  // Format 7 summed the interval's kinetic energy changes and its sample divided them by the
+  // scene's dt then: over the same dt now, the sample comes out the same.
+  if (format == kConvertedStateFormat) interval_.kineticRate /= scene_.dt();
   in.get(lastSampleStep_);
   in.get(stepsPerSample_);
   in.get(endStep_);

@@ -49,6 +49,8 @@ class Simulation {
   bool sampleDue() const;
   const Sample& takeSample();
   const std::vector<Sample>& samples() const { return samples_; }
+  // What the interval since the last sample has summed so far.
+  const IntervalSums& intervalSums() const { return interval_; }
   // The rigid-cluster size histogram of the last sample that ran the pebble game, once.
   struct RigidSizes {
     int64_t step = 0;
