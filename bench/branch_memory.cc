@@ -44,6 +44,10 @@ void BM_ContactForces(benchmark::State& state) {
     std::copy(ys[c].begin(), ys[c].end(), s.p.y.begin());
     std::copy(pairs.begin(), pairs.end(), nl.pairs.begin());
     std::copy(xi.begin(), xi.end(), nl.xi.begin());
+    // The listed kernel makes its near pairs afresh every pass, as on a step that lists them
+    // (a step keeps them for several: BM_SizeScaling); the pairs' state was restored behind
+    // the list's back anyway.
+    nl.near.clear();
     ThreadTeam::run(threads, [](int, int) {});  // the workers awake, as between steps
     state.ResumeTiming();
     ContactPower power;

@@ -264,6 +264,60 @@ TEST(PairPasses, NearPairsMarginFollowsTheMotion) {
   EXPECT_GE(margin(), first) << "not below what the motion asks";
 }
 
+std::vector<char> stateBytes(const Simulation& sim) {
+  BinaryWriter w;
+  sim.save(w);
+  return w.bytes();
+}
+
+TEST(PairPasses, RunsForcedToEitherKernelStepAlikeToTheBit) {
+  // Whole steps on two threads with the near pairs kept between them: the step that moves
+  // each row inside the force pass, neighbour rebuilds, a checkpoint restored halfway, a
+  // stretch on one thread; on walls, in a Lees-Edwards box, inertial, and in the adaptive
+  // step's substeps.
+  struct Variant {
+    const char* name;
+    std::function<void(Scene&)> set;
+  };
+  const Variant variants[] = {
+      {"walls", [](Scene&) {}},
+      {"Lees-Edwards", [](Scene& s) { s.boundary = BoundaryKind::LeesEdwards; }},
+      {"inertial",
+       [](Scene& s) {
+         s.integrator = IntegratorKind::Inertial;
+         s.density = 20;
+       }},
+      {"adaptive", [](Scene& s) { s.adaptive_dt = true; }},
+  };
+  for (const Variant& v : variants) {
+    SCOPED_TRACE(v.name);
+    Scene sc = testing::quickScene(400, 0.5, 0.05, 0.3);  // J: a rebuild every ~100 steps
+    v.set(sc);
+    Simulation perDisk(sc, 2), listed(sc, 2);
+    perDisk.setPairPass(PairPass::PerDisk);
+    listed.setPairPass(PairPass::Listed);
+    for (Simulation* sim : {&perDisk, &listed}) sim->finishPreparation(), sim->advance(150);
+    const std::vector<char> halfway = stateBytes(listed);
+    ASSERT_EQ(stateBytes(perDisk), halfway);
+    BinaryReader in(halfway.data(), halfway.size());
+    const auto restored = Simulation::restore(sc, in, 2);
+    restored->setPairPass(PairPass::Listed);
+    const int64_t builds = perDisk.neighbors().builds;
+    perDisk.advance(250), restored->advance(100);
+    restored->setThreads(1);  // another split of the rows, then back
+    restored->advance(50);
+    restored->setThreads(2);
+    restored->advance(100);
+    EXPECT_EQ(stateBytes(perDisk), stateBytes(*restored));
+    EXPECT_GT(perDisk.neighbors().builds, builds) << "the lists must be rebuilt on the way";
+    int64_t listings = 0, updates = 0;
+    for (const NearPairs& near : restored->neighbors().near)
+      listings += near.listings, updates += near.updates;
+    EXPECT_GT(listings, 2);
+    EXPECT_LT(listings, updates / 3) << "kept for several passes";
+  }
+}
+
 // Copies whose near pairs have been listed and then held for a few passes.
 std::pair<Jittered, Jittered> settledCopies(BoundaryKind boundary, int threads) {
   Jittered a = jitteredState(0.5, boundary), b = a;
@@ -293,7 +347,8 @@ void expectCaught(std::pair<Jittered, Jittered> copies, int threads,
   EXPECT_GT(listings(b), before) << "listed again";
 }
 
-// A pair 0.02-0.1 D apart, and one of its free disks moved so that the pair overlaps by 1e-3.
+// A pair 0.02-0.1 D apart, and one of its free disks moved so that the pair overlaps by 1e-3
+// (the jump tests take pairs their list left out).
 // pick(i, k, dx, dy), for owner i, pair k and their separation, says which disk moves: 0 this
 // pair is not the one, 1 the owner, 2 the partner.
 struct Jump {
@@ -325,9 +380,15 @@ void expectJumpCaught(
     const std::function<int(const Jittered&, int32_t, int32_t, double, double)>& pick) {
   auto copies = settledCopies(boundary, threads);
   const Jittered& a = copies.first;
-  const Jump jump = findJump(
-      a, [&](int32_t i, int32_t k, double dx, double dy) { return pick(a, i, k, dx, dy); });
-  ASSERT_GE(jump.disk, 0);
+  const auto leftOut = [&](int32_t k) {  // by the listed copy's lists
+    for (const NearPairs& near : copies.second.neighbors.near)
+      if (std::count(near.pairs.begin(), near.pairs.end(), k) > 0) return false;
+    return true;
+  };
+  const Jump jump = findJump(a, [&](int32_t i, int32_t k, double dx, double dy) {
+    return leftOut(k) ? pick(a, i, k, dx, dy) : 0;
+  });
+  ASSERT_GE(jump.disk, 0) << "no left-out pair to jump onto";
   expectCaught(copies, threads, [&](Jittered& j) {
     j.state.p.x[jump.disk] += jump.dx, j.state.p.y[jump.disk] += jump.dy;
   });
@@ -390,6 +451,10 @@ TEST(PairPasses, NearPairsAreListedAgainBeforeALeftOutPairTouches) {
     SCOPED_TRACE("the sheared seam slides by 0.1 D, no disk moving");
     expectCaught(settledCopies(BoundaryKind::LeesEdwards, 1), 1,
                  [](Jittered& j) { j.state.walls.topShift += 0.1; });
+  }
+  {
+    SCOPED_TRACE("the box narrows along x by 0.03 D");
+    expectCaught(settledCopies(BoundaryKind::Walls, 1), 1, [](Jittered& j) { j.state.Lx -= 0.03; });
   }
   {
     SCOPED_TRACE("the Lees-Edwards box narrows by 0.05 D");

@@ -25,7 +25,7 @@ tsan_dir=${TSAN_DIR:-build-tsan}
 # Not the regression references: they are GCC's numbers, and the start (wall strips settled
 # by 50,000 chaotic steps) carries clang's different rounding far beyond their tolerance; the
 # two-thread force pass is covered by Determinism.ThreadCount (1 vs 2 threads in one binary).
-TSAN_FILTER='ThreadTeam.*:ExplicitStep.*:*/ExplicitStepIn.*:Determinism.ThreadCountDoesNotChangeTheResult:Cli.SigintCheckpointsAndResumeIsBitIdentical:EngineThread.*:Replay.*'
+TSAN_FILTER='ThreadTeam.*:PairPasses.*:ExplicitStep.*:*/ExplicitStepIn.*:Determinism.ThreadCountDoesNotChangeTheResult:Cli.SigintCheckpointsAndResumeIsBitIdentical:EngineThread.*:Replay.*'
 
 run_asan() {
   echo "== AddressSanitizer + UndefinedBehaviorSanitizer"

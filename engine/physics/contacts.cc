@@ -322,6 +322,8 @@ void computeT(State& s, NeighborList& nl, const ContactLaw& law, double dt, bool
         pass == PairPass::Listed ||
         (pass == PairPass::Automatic &&
          chunkPairs >= (Friction ? kListedPassPairs : kListedPassPairsFrictionless));
+    // Before the rows: it reads rows [first, last] and row 0, which no member moves until
+    // its own pass over them (a chunk's first row only after the barrier).
     NearPairs& near = nl.near[t];
     if (listedChunk && first < last) near.update(frame, first, last, nl.builds, nl.skin);
     for (int r = first; r < last; ++r) {

@@ -355,7 +355,7 @@ StepRecord OverdampedImplicit::step(State& s, NeighborList& nl, Boundary* bounda
   rec.gap = s.walls.gap();
   const double lastTopVy = s.walls.topVy;
   computeContactForces(s, nl, in.law, laggedDt(in), in.previousValid, rec.previousContacts,
-                       in.threads);
+                       in.threads, nullptr, in.pairPass);
   const AffineFlow flow = applyBoundary(s, boundary, in, rec);  // the explicit wall, for now
 
   Particles& p = s.p;

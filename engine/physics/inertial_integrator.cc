@@ -63,7 +63,7 @@ StepRecord InertialExplicit::step(State& s, NeighborList& nl, Boundary* boundary
   StepRecord rec;
   rec.gap = s.walls.gap();
   computeContactForces(s, nl, in.law, laggedDt(in), in.previousValid, rec.previousContacts,
-                       in.threads);
+                       in.threads, nullptr, in.pairPass);
   addDashpots(s, nl, in.law.kn, material_, dashpot_);
   const AffineFlow flow = applyBoundary(s, boundary, in, rec);
 

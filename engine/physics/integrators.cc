@@ -124,7 +124,7 @@ template <bool Friction, bool Capped>
 void stepInTwoPasses(State& s, NeighborList& nl, Boundary* boundary, const StepInputs& in,
                      StepRecord& rec) {
   computeContactForces(s, nl, in.law, laggedDt(in), in.previousValid, rec.previousContacts,
-                       in.threads);
+                       in.threads, nullptr, in.pairPass);
   if (in.sedimentation) applySedimentation(s, *in.sedimentation);
   const AffineFlow flow = applyBoundary(s, boundary, in, rec);
   const int rows = static_cast<int>(nl.rows());
@@ -165,7 +165,7 @@ void stepInOnePass(State& s, NeighborList& nl, Boundary& boundary, const StepInp
         s, nl, flow, in.dt, cap, sinceBuild, nl.rowStart[r], nl.rowStart[r + 1], row[r]);
   };
   computeContactForces(s, nl, in.law, laggedDt(in), in.previousValid, rec.previousContacts,
-                       in.threads, &moveRow);
+                       in.threads, &moveRow, in.pairPass);
   applyBoundary(s, &boundary, in, rec);
   // Listed grains are all the wall's; as many as the rows left means they are all of them.
   const size_t left = static_cast<size_t>(sumRows(row, rec));

@@ -36,6 +36,7 @@ struct StepInputs {
   bool affineDilation = false;
   double pressure = 0;  // imposed p, for the pre-shear barostat
   int threads = 1;
+  PairPass pairPass = PairPass::Automatic;  // the force pass's kernel (tests force one)
 };
 
 struct StepRecord {

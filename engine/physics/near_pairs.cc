@@ -9,7 +9,7 @@ namespace shearlab {
 namespace {
 
 // The list is kept while the bound stays below this share of the margin: room for the
-// rounding of positions (~1e-13 at x ~ 1,000) against a margin of 3e-5 or more.
+// rounding of positions (~1e-13 at x ~ 1,000) against a margin of 1e-4 skin or more.
 constexpr double kHeldShare = 0.999;
 // How many steps a list should hold, and the margins allowed, as shares of the skin.
 constexpr int64_t kShortestHold = 6, kLongestHold = 24;
@@ -56,7 +56,8 @@ void NearPairs::update(const NearPairsFrame& f, int firstRow, int lastRow, int64
                        double skin) {
   ++updates;
   const bool sameList = firstRow == firstRow_ && lastRow == lastRow_ && listBuild == listBuild_ &&
-                        pairCount_ == static_cast<size_t>(pairTotal(f)) && f.pass == lastPass_ + 1;
+                        pairCount_ == static_cast<size_t>(pairTotal(f)) && f.Lx == Lx_ &&
+                        f.pass == lastPass_ + 1;
   lastPass_ = f.pass;
   // Not "bound >= held": a NaN bound lists again.
   if (sameList && skin == skin_ && separationChangeBound(f) < kHeldShare * margin_) return;
@@ -68,7 +69,7 @@ void NearPairs::update(const NearPairsFrame& f, int firstRow, int lastRow, int64
     margin_ = std::min(2 * margin_, kWidestMargin * skin);
   else if (sameList && held > kLongestHold)
     margin_ = std::max(0.5 * margin_, kNarrowestMargin * skin);
-  listBuild_ = listBuild, skin_ = skin;
+  listBuild_ = listBuild, skin_ = skin, Lx_ = f.Lx;
   pairCount_ = static_cast<size_t>(pairTotal(f));
   listedAt_ = updates;
   list(f, firstRow, lastRow);
@@ -81,18 +82,19 @@ void NearPairs::update(const NearPairsFrame& f, int firstRow, int lastRow, int64
 // 2 R_max + spread_y + |dH| in size for a pair touching now. |u_j - u_i| is at most the
 // diagonal of the box around all u.
 double NearPairs::separationChangeBound(const NearPairsFrame& f) const {
+  if (x_.empty()) return 0;  // no disks, no pairs
   const double dS = f.strain - strain_;
   Spread box;
   const int32_t watched = watchEnd_ - watchBegin_;
   widen(box, f.x + watchBegin_, f.y + watchBegin_, x_.data(), y_.data(), watched, dS);
   widen(box, f.x + seamBegin_, f.y + seamBegin_, x_.data() + watched, y_.data() + watched,
         seamEnd_ - seamBegin_, dS);
-  if (x_.empty()) return 0;  // no disks, no pairs
+  if (!std::isfinite(box.probe)) return NAN;
   const double spreadX = box.hiX - box.loX, spreadY = box.hiY - box.loY;
   const double dH = f.H - H_;
   const double image = f.periodicY ? std::hypot(f.shift - shift_ - dS * H_, dH) : 0.0;
   return std::hypot(spreadX, spreadY) +
-         std::abs(dS) * (f.maxContactDistance + spreadY + std::abs(dH)) + image + 0.0 * box.probe;
+         std::abs(dS) * (f.maxContactDistance + spreadY + std::abs(dH)) + image;
 }
 
 void NearPairs::list(const NearPairsFrame& f, int firstRow, int lastRow) {

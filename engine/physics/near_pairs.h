@@ -1,9 +1,10 @@
 // The pairs of a thread's cell rows that may touch before the rows' disks have moved a
 // margin relative to the affine shear: the listed force kernel runs the contact law on these
 // only, and lists them again once the disks may have moved that far. A pair left out is
-// apart and has no contact history (it had none when listed, and could not have touched
-// since), so the contact law would leave it alone: skipping it changes no bit. The listing
-// was a pass over every pair on every step, 29% of the listed kernel's time.
+// apart and has f_N = 0, the only history the law reads then (it had none when listed, and
+// could not have touched since), so the law would leave it alone: skipping it changes no
+// bit. The listing was a pass over every pair on every step, 29% of the listed kernel's
+// time. Radii are taken to change only with a new neighbour list.
 //
 // The margin follows the motion: a wide one keeps the list longer but lists more pairs that
 // do not touch, each a mispredicted branch in the kernel. It is doubled when a list held for
@@ -52,6 +53,7 @@ struct NearPairs {
  private:
   int firstRow_ = -1, lastRow_ = -1;
   int64_t listBuild_ = -1, lastPass_ = -2;
+  double Lx_ = 0;
   size_t pairCount_ = 0;
   double skin_ = 0, margin_ = 0;
   int64_t listedAt_ = 0;  // `updates` when listed

@@ -154,6 +154,7 @@ void Simulation::stepPreparation() {
   in.holdTopWall = holdGap_;
   in.previousValid = previousValid_;
   in.threads = threads_;
+  in.pairPass = pairPass_;
   last_ = integrator_.step(state_, neighbors_, walls_.get(), in);
   previousValid_ = true;
   lastDt_ = in.dt;
@@ -320,6 +321,7 @@ void Simulation::shearSubstep(double dt, double weight, bool preshear, StepRecor
   in.law = law_;
   in.previousValid = previousValid_;
   in.threads = threads_;
+  in.pairPass = pairPass_;
   // The Lees-Edwards barostat is always on. An implicit scene's pre-shear keeps its wall with
   // the disks in the solve instead: the affine barostat is an explicit update of the whole
   // packing, unstable at large steps (dt_factor 30 overlapped 0.15 D at J = 1e-4).

@@ -88,6 +88,8 @@ class Simulation {
   std::shared_ptr<const Snapshot> snapshot() const;
   int threads() const { return threads_; }
   void setThreads(int threads) { threads_ = threads < 1 ? 1 : threads; }
+  // The force pass's kernel: both give the same bits, so only tests and benchmarks force one.
+  void setPairPass(PairPass pass) { pairPass_ = pass; }
 
   void save(BinaryWriter& out) const;
 
@@ -130,6 +132,7 @@ class Simulation {
 
   Scene scene_;
   int threads_ = 1;
+  PairPass pairPass_ = PairPass::Automatic;
   Phase phase_ = Phase::Sediment;
   State state_;
   NeighborList neighbors_;
