@@ -185,6 +185,14 @@ TEST(Inertial, SampledBalanceClosesAndLogsInertialNumbers) {
         << "inertial fields are null in overdamped runs";
 }
 
+// Prepared, one sample taken, and half the next sampling interval stepped.
+void halfwayThroughAnInterval(Simulation& sim) {
+  sim.finishPreparation();
+  while (!sim.sampleDue()) sim.step();
+  sim.takeSample();
+  for (int64_t k = 0; k < sim.scene().stepsPerSample() / 2; ++k) sim.step();
+}
+
 TEST(Inertial, SampleBalanceClosesAcrossALiveTimeStepEdit) {
   // dt_factor halved halfway through a sampling interval: that sample's dE_kin/dt is the mean
   // of each step's kinetic energy change over its own dt, like the powers beside it, so the
@@ -192,10 +200,7 @@ TEST(Inertial, SampleBalanceClosesAcrossALiveTimeStepEdit) {
   // energy change would count twice).
   Scene sc = inertialScene(20.0, 0.5, 150, 1.0);
   Simulation sim(sc);
-  sim.finishPreparation();
-  while (!sim.sampleDue()) sim.step();
-  sim.takeSample();
-  for (int64_t k = 0; k < sc.stepsPerSample() / 2; ++k) sim.step();
+  halfwayThroughAnInterval(sim);
   ASSERT_FALSE(sim.sampleDue());
   Scene finer = sc;
   finer.dt_factor = sc.dt_factor / 2;
@@ -212,10 +217,7 @@ TEST(Inertial, AFormat7StateIsConvertedAndSamplesAlike) {
   // change over its step's dt. The same state written both ways gives the same next sample.
   Scene sc = inertialScene(20.0, 0.5, 150, 1.0);
   Simulation sim(sc);
-  sim.finishPreparation();
-  while (!sim.sampleDue()) sim.step();
-  sim.takeSample();
-  for (int64_t k = 0; k < sc.stepsPerSample() / 2; ++k) sim.step();
+  halfwayThroughAnInterval(sim);
   const double rate = sim.intervalSums().kineticRate;
   ASSERT_NE(rate, 0.0);
   BinaryWriter w;
