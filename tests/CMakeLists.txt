@@ -17,6 +17,7 @@ add_executable(shearlab_tests
   test_guards.cc
   test_hard_cases.cc
   test_lees_edwards.cc
+  test_accuracy_map.cc
   test_adaptive_step.cc
   test_implicit.cc
   test_inertial.cc

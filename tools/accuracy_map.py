@@ -3,7 +3,7 @@
 (presets/sweep-accuracy-quick.json): for each knob, every setting's steady-state mu, phi, L and
 chi with their errors, the deviation from the knob's finest setting (dt_factor and Delta: the
 smallest; N and the window: the largest; an integrator: the default explicit step at the
-point's Delta), and the cost
+point's Delta, seed by seed where both ran at several seeds), and the cost
 (wall time, particle-steps per second). Each deviation is divided by two yardsticks: the combined
 block errors of the two means ("/ sigma"), and the scatter of a difference of two independent
 runs, sqrt 2 times the seed points' sample s.d. ("/ seeds"; needs the base point and at least
@@ -99,14 +99,17 @@ def integrator_setting(row):
     return f"{name} adaptive, dt_factor {row.get('dt_factor', '')} the longest, {bound}"
 
 
-def explicit_at_stiffness(row, base, delta_points):
-    """The integrator's reference: the default explicit step at the row's Delta."""
+def explicit_at_stiffness(row, base, delta_points, seed_points):
+    """The integrator's reference: the default explicit step at the row's Delta, every seed the
+    sweep ran it at (the base and seed points at the default Delta), so that a setting run at
+    several seeds is compared seed by seed."""
     if not stiffness(row):
-        return base
-    match = [r for r in delta_points if math.isclose(number(r["Delta"]), number(row["Delta"]), rel_tol=1e-9)]
+        return [base] + [r for r in seed_points if r is not base]
+    match = [r for r in delta_points if r is not base and
+             math.isclose(number(r["Delta"]), number(row["Delta"]), rel_tol=1e-9)]
     if not match:
         sys.exit(f"accuracy_map: {setting(row, 'integrator')} needs the explicit point at its Delta")
-    return match[0]
+    return match
 
 
 def seed_scatter(base, seed_points):
@@ -130,10 +133,14 @@ def seed_of(row):
 def settings_of(knob, group, base, seed_points):
     """A knob's settings in order, each as its runs: one run, or where the sweep ran a setting at
     several seeds all of them, the default setting then with the seed points of those seeds."""
-    if knob in ("seed", "integrator"):
-        ordered = sorted(group, key=lambda r: (r is not base) if knob == "integrator"
-                         else number(setting(r, knob)))
-        return [[r] for r in ordered]
+    if knob == "seed":
+        return [[r] for r in sorted(group, key=lambda r: number(setting(r, knob)))]
+    if knob == "integrator":  # the base first, then each setting with all its seeds
+        by_setting = {}
+        for r in group:
+            by_setting.setdefault(setting(r, knob), []).append(r)
+        ordered = sorted(by_setting.values(), key=lambda runs: not any(x is base for x in runs))
+        return [sorted(runs, key=seed_of) for runs in ordered]
     by_setting = {}
     for r in group:
         by_setting.setdefault(number(setting(r, knob)), []).append(r)
@@ -214,10 +221,12 @@ def main(argv):
         for runs in settings:
             r = runs[0]
             if knob == "integrator":
-                ref = explicit_at_stiffness(r, base, knobs.get("Delta", []))
-            # The runs of the reference's setting, all its seeds (one run for seed and integrator).
-            refs = next((s for s in settings if any(x is ref for x in s)), [ref])
-            is_ref = any(x is ref for x in runs)
+                refs = explicit_at_stiffness(r, base, knobs.get("Delta", []), knobs.get("seed", []))
+                is_ref = any(x is base for x in runs)
+            else:
+                # The runs of the reference's setting, all its seeds (one run for the seed knob).
+                refs = next((s for s in settings if any(x is ref for x in s)), [ref])
+                is_ref = any(x is ref for x in runs)
             walls = [number(x["wall_seconds"]) for x in runs]
             entry = {"setting": setting(r, knob), "steady": steadiness(runs), "reference": is_ref,
                      "seeds": [seed_of(x) for x in runs],

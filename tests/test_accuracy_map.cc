@@ -1,0 +1,86 @@
+// tools/accuracy_map.py on a synthetic sweep.csv whose deviations are known: an integrator
+// setting run at several seeds is compared with the explicit step seed by seed, and a
+// one-seed point with the explicit run at its own seed and stiffness.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "cli_support.h"
+#include "python_support.h"
+
+namespace shearlab {
+namespace {
+
+using nlohmann::json;
+
+const std::string kTool = std::string(SHEARLAB_SOURCE_DIR) + "/tools/accuracy_map.py";
+
+// mu and phi of the explicit step at the default stiffness, seeds 7, 8, 9; the implicit step's
+// at each seed is these plus kOffset (mu) and kOffset / 10 (phi).
+const double kExplicitPhi[] = {0.7250, 0.7236, 0.7251}, kExplicitMu[] = {0.730, 0.757, 0.723};
+const double kOffset[] = {-0.010, 0.020, 0.005};
+
+std::string row(const std::string& name, int seed, double mu, double phi, const std::string& delta,
+                const std::string& integrator, const std::string& dtFactor) {
+  return name + ",0,done,true,0.5,0.01,1000," + std::to_string(seed) + ",14," + std::to_string(mu) +
+         ",0.01," + std::to_string(phi) + ",0.0004,0.89,0.01,0.284,0.002,7," + "7e7,points/" +
+         name + ",," + dtFactor + "," + delta + "," + integrator + "\n";
+}
+
+std::string syntheticSweep() {
+  std::string csv =
+      "point,chain,status,steady,mu_p,J_set,N,seed,strain,mu,mu_err,phi,phi_err,L,L_err,chi,"
+      "chi_err,wall_seconds,particle_steps,dir,diagnosis,dt_factor,Delta,integrator\n";
+  for (int i = 0; i < 3; ++i) {
+    const int seed = 7 + i;
+    csv +=
+        row("explicit" + std::to_string(seed), seed, kExplicitMu[i], kExplicitPhi[i], "", "", "");
+    csv += row("implicit" + std::to_string(seed), seed, kExplicitMu[i] + kOffset[i],
+               kExplicitPhi[i] + kOffset[i] / 10, "", "overdamped_implicit", "30");
+  }
+  // At Delta 1e-4 the explicit step at seeds 7 and 8, the implicit one at seed 8 only.
+  csv += row("stiff7", 7, 0.70, 0.7100, "0.0001", "", "");
+  csv += row("stiff8", 8, 0.74, 0.7300, "0.0001", "", "");
+  csv += row("stiffimplicit8", 8, 0.75, 0.7320, "0.0001", "overdamped_implicit", "30");
+  return csv;
+}
+
+const json* entry(const json& map, const std::string& setting) {
+  for (const json& e : map["integrator"])
+    if (e["setting"] == setting) return &e;
+  return nullptr;
+}
+
+TEST(AccuracyMap, ComparesAnIntegratorWithTheExplicitStepSeedBySeed) {
+  SHEARLAB_REQUIRE_PYTHON_MODULE("matplotlib");
+  const std::string dir = cli::scratchDir("accuracy_map");
+  cli::writeFile(dir + "/sweep.csv", syntheticSweep());
+  const std::string cmd = "'" + python::interpreter() + "' -B '" + kTool + "' '" + dir + "' '" +
+                          dir + "/out' > '" + dir + "/tool.out' 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cli::slurp(dir + "/tool.out");
+  const json map = json::parse(cli::slurp(dir + "/out/accuracy.json"));
+
+  const json* implicit = entry(map, "implicit, dt_factor 30");
+  ASSERT_NE(implicit, nullptr) << map["integrator"].dump(1);
+  EXPECT_EQ((*implicit)["seeds"], json({7, 8, 9})) << "one entry for the setting's three seeds";
+  // The paired differences are exactly the offsets: their mean, and its standard error.
+  const double mean = (kOffset[0] + kOffset[1] + kOffset[2]) / 3;
+  double var = 0;
+  for (double d : kOffset) var += (d - mean) * (d - mean);
+  const double stderrOfMean = std::sqrt(var / 2 / 3);
+  EXPECT_NEAR((*implicit)["mu"]["deviation"].get<double>(), mean, 1e-9);
+  EXPECT_NEAR((*implicit)["mu"]["sigma"].get<double>(), stderrOfMean, 1e-9);
+  EXPECT_NEAR((*implicit)["phi"]["deviation"].get<double>(), mean / 10, 1e-9);
+  EXPECT_NEAR((*implicit)["phi"]["sigma"].get<double>(), stderrOfMean / 10, 1e-9);
+
+  const json* stiff = entry(map, "implicit, dt_factor 30, Delta 0.0001");
+  ASSERT_NE(stiff, nullptr) << map["integrator"].dump(1);
+  EXPECT_NEAR((*stiff)["phi"]["deviation"].get<double>(), 0.7320 - 0.7300, 1e-9)
+      << "against the explicit run at its own seed (8) and stiffness";
+  EXPECT_NEAR((*stiff)["phi"]["sigma"].get<double>(), std::hypot(0.0004, 0.0004), 1e-9);
+}
+
+}  // namespace
+}  // namespace shearlab
