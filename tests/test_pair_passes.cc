@@ -273,15 +273,26 @@ std::vector<char> stateBytes(const Simulation& sim) {
 TEST(PairPasses, RunsForcedToEitherKernelStepAlikeToTheBit) {
   // Whole steps on two threads with the near pairs kept between them: the step that moves
   // each row inside the force pass, neighbour rebuilds, a checkpoint restored halfway, a
-  // stretch on one thread; on walls, in a Lees-Edwards box, inertial, and in the adaptive
-  // step's substeps.
+  // stretch on one thread; on walls, in a Lees-Edwards box (and one only a row high),
+  // inertial, and in the adaptive step's substeps.
   struct Variant {
     const char* name;
     std::function<void(Scene&)> set;
+    int stretch = 1;      // steps times this: a wider skin's near pairs are listed less often
+    bool rebuilt = true;  // whether the neighbour lists are rebuilt within the run
   };
   const Variant variants[] = {
       {"walls", [](Scene&) {}},
       {"Lees-Edwards", [](Scene& s) { s.boundary = BoundaryKind::LeesEdwards; }},
+      {"one-row Lees-Edwards",  // every pair through whichever image, all in one row
+       [](Scene& s) {
+         s.boundary = BoundaryKind::LeesEdwards;
+         s.N = 150;
+         s.aspect = 1.7;  // ~12 D high: below three rows of a 3 D skin's 4.2 D
+         s.skin = 3.0;    // (not rebuilt within the run)
+         s.strain = 20;
+       },
+       4, false},
       {"inertial",
        [](Scene& s) {
          s.integrator = IntegratorKind::Inertial;
@@ -296,20 +307,28 @@ TEST(PairPasses, RunsForcedToEitherKernelStepAlikeToTheBit) {
     Simulation perDisk(sc, 2), listed(sc, 2);
     perDisk.setPairPass(PairPass::PerDisk);
     listed.setPairPass(PairPass::Listed);
-    for (Simulation* sim : {&perDisk, &listed}) sim->finishPreparation(), sim->advance(150);
+    const int64_t n = v.stretch;
+    for (Simulation* sim : {&perDisk, &listed}) sim->finishPreparation(), sim->advance(150 * n);
+    if (n > 1) {
+      ASSERT_EQ(listed.neighbors().rows(), 1u)
+          << "the box is meant to be one row high: H " << listed.state().walls.gap() << ", cut "
+          << listed.neighbors().maxContactDistance + listed.neighbors().skin;
+    }
     const std::vector<char> halfway = stateBytes(listed);
     ASSERT_EQ(stateBytes(perDisk), halfway);
     BinaryReader in(halfway.data(), halfway.size());
     const auto restored = Simulation::restore(sc, in, 2);
     restored->setPairPass(PairPass::Listed);
     const int64_t builds = perDisk.neighbors().builds;
-    perDisk.advance(250), restored->advance(100);
+    perDisk.advance(250 * n), restored->advance(100 * n);
     restored->setThreads(1);  // another split of the rows, then back
-    restored->advance(50);
+    restored->advance(50 * n);
     restored->setThreads(2);
-    restored->advance(100);
+    restored->advance(100 * n);
     EXPECT_EQ(stateBytes(perDisk), stateBytes(*restored));
-    EXPECT_GT(perDisk.neighbors().builds, builds) << "the lists must be rebuilt on the way";
+    if (v.rebuilt) {
+      EXPECT_GT(perDisk.neighbors().builds, builds) << "the lists must be rebuilt on the way";
+    }
     int64_t listings = 0, updates = 0;
     for (const NearPairs& near : restored->neighbors().near)
       listings += near.listings, updates += near.updates;
