@@ -92,7 +92,10 @@ __attribute__((always_inline)) inline bool pairLaw(const Kernel& K, int32_t k, c
     if (Friction) {
       const double p = K.kt * xik * u.tangential;  // -u_T f_T with f_T = -k_t xi
       if (Branchless) {
-        const double sliding = pk.sliding;  // 0 or 1: both products exact
+        // 0 or 1: both products exact. An infinite p (a disk's non-finite velocity, which the
+        // guards name first) also puts inf * 0 = NaN in the other sum; a select would not, for
+        // 1.9% more instructions per step at 16,000 disks (callgrind).
+        const double sliding = pk.sliding;
         sums.power.sliding += p * sliding;
         sums.power.rolling += p * (1.0 - sliding);
       } else if (pk.sliding) {
