@@ -1,6 +1,7 @@
 // tools/accuracy_map.py on a synthetic sweep.csv whose deviations are known: an integrator
 // setting run at several seeds is compared with the explicit step seed by seed, and a
-// one-seed point with the explicit run at its own seed and stiffness.
+// one-seed point with the explicit run at its own seed and stiffness. tools/seed_yardstick.py
+// on a map whose seed scatter is known.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -15,7 +16,8 @@ namespace {
 
 using nlohmann::json;
 
-const std::string kTool = std::string(SHEARLAB_SOURCE_DIR) + "/tools/accuracy_map.py";
+const std::string kTools = std::string(SHEARLAB_SOURCE_DIR) + "/tools/";
+const std::string kTool = kTools + "accuracy_map.py";
 
 // mu and phi of the explicit step at the default stiffness, seeds 7, 8, 9; the implicit step's
 // at each seed is these plus kOffset (mu) and kOffset / 10 (phi).
@@ -80,6 +82,35 @@ TEST(AccuracyMap, ComparesAnIntegratorWithTheExplicitStepSeedBySeed) {
   EXPECT_NEAR((*stiff)["phi"]["deviation"].get<double>(), 0.7320 - 0.7300, 1e-9)
       << "against the explicit run at its own seed (8) and stiffness";
   EXPECT_NEAR((*stiff)["phi"]["sigma"].get<double>(), std::hypot(0.0004, 0.0004), 1e-9);
+}
+
+TEST(AccuracyMap, SeedYardstickDividesByTheScatterOfADifference) {
+  SHEARLAB_REQUIRE_PYTHON_MODULE("numpy");
+  const std::string dir = cli::scratchDir("seed_yardstick");
+  // Seed means 1, 2, 3 in mu (s.d. 1) and 0.1, 0.2, 0.3 in phi (s.d. 0.1); one setting
+  // 2 sqrt 2 away in mu and -sqrt 2 / 10 in phi: 2 and -1 scatters of a difference.
+  json map;
+  for (int k = 0; k < 3; ++k) {
+    json e = {{"setting", std::to_string(7 + k)}, {"reference", k == 0}};
+    for (const char* o : {"mu", "phi", "L", "chi"}) {
+      const double scale = std::string(o) == "phi" ? 0.1 : 1.0;
+      e[o] = {{"mean", scale * (k + 1)}, {"deviation", scale * k}};
+    }
+    map["seed"].push_back(e);
+  }
+  json row = {{"setting", "0.2"}, {"reference", false}};
+  row["mu"] = {{"deviation", 2 * std::sqrt(2.0)}};
+  row["phi"] = {{"deviation", -std::sqrt(2.0) / 10}};
+  row["L"] = {{"deviation", nullptr}};  // a NaN the map tool wrote as null
+  map["dt_factor"] = {json{{"setting", "0.05"}, {"reference", true}}, row};
+  cli::writeFile(dir + "/accuracy.json", map.dump());
+  const std::string cmd = "'" + python::interpreter() + "' -B '" + kTools + "seed_yardstick.py' '" +
+                          dir + "/accuracy.json' > '" + dir + "/tool.out' 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cli::slurp(dir + "/tool.out");
+  const std::string out = cli::slurp(dir + "/tool.out");
+  EXPECT_NE(out.find("mu 1, phi 0.1"), std::string::npos) << out;
+  EXPECT_NE(out.find("| dt_factor | 0.2 | +2.0 | -1.0 | - |"), std::string::npos) << out;
+  EXPECT_EQ(out.find("| dt_factor | 0.05 |"), std::string::npos) << "the reference has no row";
 }
 
 }  // namespace
