@@ -25,16 +25,18 @@ const double kExplicitPhi[] = {0.7250, 0.7236, 0.7251}, kExplicitMu[] = {0.730, 
 const double kOffset[] = {-0.010, 0.020, 0.005};
 
 std::string row(const std::string& name, int seed, double mu, double phi, const std::string& delta,
-                const std::string& integrator, const std::string& dtFactor) {
+                const std::string& integrator, const std::string& dtFactor,
+                const std::string& tolerance = "") {
   return name + ",0,done,true,0.5,0.01,1000," + std::to_string(seed) + ",14," + std::to_string(mu) +
          ",0.01," + std::to_string(phi) + ",0.0004,0.89,0.01,0.284,0.002,7," + "7e7,points/" +
-         name + ",," + dtFactor + "," + delta + "," + integrator + "\n";
+         name + ",," + dtFactor + "," + delta + "," + integrator + "," + tolerance + "\n";
 }
 
 std::string syntheticSweep() {
   std::string csv =
       "point,chain,status,steady,mu_p,J_set,N,seed,strain,mu,mu_err,phi,phi_err,L,L_err,chi,"
-      "chi_err,wall_seconds,particle_steps,dir,diagnosis,dt_factor,Delta,integrator\n";
+      "chi_err,wall_seconds,particle_steps,dir,diagnosis,dt_factor,Delta,integrator,"
+      "implicit_tolerance\n";
   for (int i = 0; i < 3; ++i) {
     const int seed = 7 + i;
     csv +=
@@ -46,12 +48,19 @@ std::string syntheticSweep() {
   csv += row("stiff7", 7, 0.70, 0.7100, "0.0001", "", "");
   csv += row("stiff8", 8, 0.74, 0.7300, "0.0001", "", "");
   csv += row("stiffimplicit8", 8, 0.75, 0.7320, "0.0001", "overdamped_implicit", "30");
+  // Seeds 8 and 9 against the explicit step's 7 and 8: one shared seed, no paired deviation.
+  for (int seed : {8, 9})
+    csv += row("stiffimplicit20_" + std::to_string(seed), seed, 0.75, 0.7320, "0.0001",
+               "overdamped_implicit", "20");
+  // Another input the setting's label leaves out: a setting of its own, not a fourth seed.
+  csv += row("tolerance7", 7, 0.9, 0.80, "", "overdamped_implicit", "30", "0.001");
   return csv;
 }
 
-const json* entry(const json& map, const std::string& setting) {
+// The integrator entry with this label and these seeds.
+const json* entry(const json& map, const std::string& setting, const json& seeds) {
   for (const json& e : map["integrator"])
-    if (e["setting"] == setting) return &e;
+    if (e["setting"] == setting && e["seeds"] == seeds) return &e;
   return nullptr;
 }
 
@@ -64,9 +73,14 @@ TEST(AccuracyMap, ComparesAnIntegratorWithTheExplicitStepSeedBySeed) {
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cli::slurp(dir + "/tool.out");
   const json map = json::parse(cli::slurp(dir + "/out/accuracy.json"));
 
-  const json* implicit = entry(map, "implicit, dt_factor 30");
-  ASSERT_NE(implicit, nullptr) << map["integrator"].dump(1);
-  EXPECT_EQ((*implicit)["seeds"], json({7, 8, 9})) << "one entry for the setting's three seeds";
+  const json* implicit = entry(map, "implicit, dt_factor 30", {7, 8, 9});
+  ASSERT_NE(implicit, nullptr) << "one entry for the setting's three seeds\n"
+                               << map["integrator"].dump(1);
+  EXPECT_NE(entry(map, "implicit, dt_factor 30", {7}), nullptr) << "the other tolerance's own";
+  const json* reference = entry(map, "overdamped_explicit", {7, 8, 9});
+  ASSERT_NE(reference, nullptr) << "the reference row at the seeds it is paired with";
+  EXPECT_NEAR((*implicit)["phi"]["mean"].get<double>() - (*reference)["phi"]["mean"].get<double>(),
+              (*implicit)["phi"]["deviation"].get<double>(), 1e-9);
   // The paired differences are exactly the offsets: their mean, and its standard error.
   const double mean = (kOffset[0] + kOffset[1] + kOffset[2]) / 3;
   double var = 0;
@@ -77,11 +91,15 @@ TEST(AccuracyMap, ComparesAnIntegratorWithTheExplicitStepSeedBySeed) {
   EXPECT_NEAR((*implicit)["phi"]["deviation"].get<double>(), mean / 10, 1e-9);
   EXPECT_NEAR((*implicit)["phi"]["sigma"].get<double>(), stderrOfMean / 10, 1e-9);
 
-  const json* stiff = entry(map, "implicit, dt_factor 30, Delta 0.0001");
+  const json* stiff = entry(map, "implicit, dt_factor 30, Delta 0.0001", {8});
   ASSERT_NE(stiff, nullptr) << map["integrator"].dump(1);
   EXPECT_NEAR((*stiff)["phi"]["deviation"].get<double>(), 0.7320 - 0.7300, 1e-9)
       << "against the explicit run at its own seed (8) and stiffness";
   EXPECT_NEAR((*stiff)["phi"]["sigma"].get<double>(), std::hypot(0.0004, 0.0004), 1e-9);
+  const json* unpaired = entry(map, "implicit, dt_factor 20, Delta 0.0001", {8, 9});
+  ASSERT_NE(unpaired, nullptr) << map["integrator"].dump(1);
+  EXPECT_TRUE((*unpaired)["phi"]["deviation"].is_null())
+      << "one shared seed is no deviation of two: " << (*unpaired)["phi"].dump();
 }
 
 TEST(AccuracyMap, SeedYardstickDividesByTheScatterOfADifference) {
@@ -102,7 +120,10 @@ TEST(AccuracyMap, SeedYardstickDividesByTheScatterOfADifference) {
   row["mu"] = {{"deviation", 2 * std::sqrt(2.0)}};
   row["phi"] = {{"deviation", -std::sqrt(2.0) / 10}};
   row["L"] = {{"deviation", nullptr}};  // a NaN the map tool wrote as null
-  map["dt_factor"] = {json{{"setting", "0.05"}, {"reference", true}}, row};
+  json paired = row;  // its paired standard error is its yardstick, not the seed scatter
+  paired["setting"] = "0.3";
+  paired["seeds"] = {7, 8};
+  map["dt_factor"] = {json{{"setting", "0.05"}, {"reference", true}}, row, paired};
   cli::writeFile(dir + "/accuracy.json", map.dump());
   const std::string cmd = "'" + python::interpreter() + "' -B '" + kTools + "seed_yardstick.py' '" +
                           dir + "/accuracy.json' > '" + dir + "/tool.out' 2>&1";
@@ -111,6 +132,7 @@ TEST(AccuracyMap, SeedYardstickDividesByTheScatterOfADifference) {
   EXPECT_NE(out.find("mu 1, phi 0.1"), std::string::npos) << out;
   EXPECT_NE(out.find("| dt_factor | 0.2 | +2.0 | -1.0 | - |"), std::string::npos) << out;
   EXPECT_EQ(out.find("| dt_factor | 0.05 |"), std::string::npos) << "the reference has no row";
+  EXPECT_NE(out.find("| dt_factor | 0.3 (seeds [7, 8]) | paired |"), std::string::npos) << out;
 }
 
 }  // namespace

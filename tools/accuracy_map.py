@@ -130,16 +130,23 @@ def seed_of(row):
     return int(number(v)) if v != "" else DEFAULTS["seed"]
 
 
-def settings_of(knob, group, base, seed_points):
+def settings_of(knob, group, base, seed_points, inputs):
     """A knob's settings in order, each as its runs: one run, or where the sweep ran a setting at
-    several seeds all of them, the default setting then with the seed points of those seeds."""
+    several seeds all of them, the default setting then with the seed points of those seeds.
+    An integrator's setting is every input column but the seed (its label leaves some out)."""
     if knob == "seed":
         return [[r] for r in sorted(group, key=lambda r: number(setting(r, knob)))]
     if knob == "integrator":  # the base first, then each setting with all its seeds
         by_setting = {}
         for r in group:
-            by_setting.setdefault(setting(r, knob), []).append(r)
+            by_setting.setdefault(tuple(r.get(c, "") for c in inputs), []).append(r)
+        for runs in by_setting.values():
+            seeds = [seed_of(r) for r in runs]
+            if len(set(seeds)) != len(seeds):
+                sys.exit(f"accuracy_map: {setting(runs[0], knob)} ran twice at one seed ({sorted(seeds)})")
+        seeded = {seed_of(r) for runs in by_setting.values() if len(runs) > 1 for r in runs}
         ordered = sorted(by_setting.values(), key=lambda runs: not any(x is base for x in runs))
+        ordered[0] += [r for r in seed_points if seed_of(r) in seeded and r is not base]
         return [sorted(runs, key=seed_of) for runs in ordered]
     by_setting = {}
     for r in group:
@@ -175,8 +182,11 @@ def compare(runs, refs, o, scatter, is_ref):
         return {"mean": mean, "error": error, "deviation": 0.0, "sigma": error, "seed_sigma": error}
     common = sorted(set(value) & set(ref_value))
     diffs = [value[k][0] - ref_value[k][0] for k in common]
-    spread = float(np.std(diffs, ddof=1) / math.sqrt(len(diffs))) if len(diffs) >= 2 else math.nan
-    return {"mean": mean, "error": error, "deviation": float(np.mean(diffs)) if diffs else math.nan,
+    if len(diffs) < 2:  # not one seed's difference shown as the several seeds' deviation
+        return {"mean": mean, "error": error, "deviation": math.nan, "sigma": math.nan,
+                "seed_sigma": math.nan}
+    spread = float(np.std(diffs, ddof=1) / math.sqrt(len(diffs)))
+    return {"mean": mean, "error": error, "deviation": float(np.mean(diffs)),
             "sigma": spread, "seed_sigma": spread}
 
 
@@ -188,7 +198,11 @@ def main(argv):
         sys.exit(f"accuracy_map: no {table} (run the sweep first)")
     out = argv[2]
     os.makedirs(out, exist_ok=True)
-    rows = [r for r in csv.DictReader(open(table)) if r["status"] == "done"]
+    reader = csv.DictReader(open(table))
+    rows = [r for r in reader if r["status"] == "done"]
+    # The sweep's own columns (after "diagnosis") and the point's size and length: its inputs.
+    columns = reader.fieldnames
+    inputs = [c for c in columns[columns.index("diagnosis") + 1:] if c != "seed"] + ["N", "strain"]
     base = [r for r in rows if knob_of(r) is None]
     if len(base) != 1:
         sys.exit(f"accuracy_map: expected one point at the defaults, found {len(base)}")
@@ -217,7 +231,7 @@ def main(argv):
             target = pick(number(setting(r, knob)) for r in group)
             ref = next(r for r in group if number(setting(r, knob)) == target)
         result[knob] = []
-        settings = settings_of(knob, group, base, knobs.get("seed", []))
+        settings = settings_of(knob, group, base, knobs.get("seed", []), inputs)
         for runs in settings:
             r = runs[0]
             if knob == "integrator":
@@ -227,6 +241,10 @@ def main(argv):
                 # The runs of the reference's setting, all its seeds (one run for the seed knob).
                 refs = next((s for s in settings if any(x is ref for x in s)), [ref])
                 is_ref = any(x is ref for x in runs)
+            shared = {seed_of(x) for x in runs} & {seed_of(x) for x in refs}
+            if len(runs) > 1 and not is_ref and len(shared) < 2:
+                print(f"accuracy_map: {knob} {setting(r, knob)} shares {len(shared)} seed(s) with its "
+                      "reference; its deviation is left blank", file=sys.stderr)
             walls = [number(x["wall_seconds"]) for x in runs]
             entry = {"setting": setting(r, knob), "steady": steadiness(runs), "reference": is_ref,
                      "seeds": [seed_of(x) for x in runs],

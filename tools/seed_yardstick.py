@@ -6,7 +6,9 @@ as accuracy_map.py's "/ seeds" columns. Prints a Markdown table.
 
     /usr/bin/python3 tools/seed_yardstick.py docs/images/MAP/accuracy.json
 
-Needs Debian's python3-numpy and a map with at least three seed rows."""
+Needs Debian's python3-numpy and a map with at least three seed rows. A setting run at several
+seeds is marked "paired": its deviation's yardstick is the standard error of its paired
+differences, which the map shows."""
 import json
 import math
 import sys
@@ -20,6 +22,8 @@ def main(argv):
     if len(argv) != 2:
         sys.exit(__doc__)
     result = json.load(open(argv[1]))
+    if "seed_scatter" in result:
+        sys.exit(f"seed_yardstick: {argv[1]} has its '/ seeds' columns already (accuracy.md beside it)")
     seeds = result.get("seed", [])
     if len(seeds) < 3:
         sys.exit(f"seed_yardstick: {argv[1]} has {len(seeds)} seed rows; three are needed")
@@ -34,6 +38,9 @@ def main(argv):
             continue
         for e in entries:
             if e["reference"]:
+                continue
+            if len(e.get("seeds", [])) > 1:  # a paired mean: its own standard error is the yardstick
+                print(f"| {knob} | {e['setting']} (seeds {e['seeds']}) | paired | paired | paired |")
                 continue
 
             def ratio(o):
