@@ -280,6 +280,7 @@ TEST(PairPasses, RunsForcedToEitherKernelStepAlikeToTheBit) {
     std::function<void(Scene&)> set;
     int stretch = 1;      // steps times this: a wider skin's near pairs are listed less often
     bool rebuilt = true;  // whether the neighbour lists are rebuilt within the run
+    bool oneRow = false;  // the box one cell row high (then one thread holds every row)
   };
   const Variant variants[] = {
       {"walls", [](Scene&) {}},
@@ -292,7 +293,7 @@ TEST(PairPasses, RunsForcedToEitherKernelStepAlikeToTheBit) {
          s.skin = 3.0;    // (not rebuilt within the run)
          s.strain = 20;
        },
-       4, false},
+       4, false, true},
       {"inertial",
        [](Scene& s) {
          s.integrator = IntegratorKind::Inertial;
@@ -309,7 +310,7 @@ TEST(PairPasses, RunsForcedToEitherKernelStepAlikeToTheBit) {
     listed.setPairPass(PairPass::Listed);
     const int64_t n = v.stretch;
     for (Simulation* sim : {&perDisk, &listed}) sim->finishPreparation(), sim->advance(150 * n);
-    if (n > 1) {
+    if (v.oneRow) {
       ASSERT_EQ(listed.neighbors().rows(), 1u)
           << "the box is meant to be one row high: H " << listed.state().walls.gap() << ", cut "
           << listed.neighbors().maxContactDistance + listed.neighbors().skin;
@@ -321,7 +322,7 @@ TEST(PairPasses, RunsForcedToEitherKernelStepAlikeToTheBit) {
     restored->setPairPass(PairPass::Listed);
     const int64_t builds = perDisk.neighbors().builds;
     perDisk.advance(250 * n), restored->advance(100 * n);
-    restored->setThreads(1);  // another split of the rows, then back
+    restored->setThreads(1);  // another split of the rows (not of one row), then back
     restored->advance(50 * n);
     restored->setThreads(2);
     restored->advance(100 * n);
