@@ -239,6 +239,22 @@ void gatherRow(const Kernel& K, int32_t begin, int32_t end) {
   }
 }
 
+// The state the near pairs are listed and checked against; counts this force pass.
+NearPairsFrame nearPairsFrame(const State& s, NeighborList& nl, const Kernel& K) {
+  NearPairsFrame f;
+  f.x = s.p.x.data(), f.y = s.p.y.data(), f.R = s.p.R.data();
+  f.pairs = nl.pairs.data();
+  f.start = nl.start.data(), f.owner = nl.owner.data(), f.rowStart = nl.rowStart.data();
+  f.rows = static_cast<int>(nl.rows());
+  f.periodicY = nl.periodicY;
+  f.Lx = s.Lx;
+  f.shift = K.shift, f.H = K.H;
+  f.strain = s.strain;
+  f.maxContactDistance = nl.maxContactDistance;
+  f.pass = nl.forcePasses++;
+  return f;
+}
+
 template <bool Friction>
 void computeT(State& s, NeighborList& nl, const ContactLaw& law, double dt, bool previousValid,
               ContactPower& previous, int threads, const RowReady* rowReady, PairPass pass) {
@@ -297,21 +313,7 @@ void computeT(State& s, NeighborList& nl, const ContactLaw& law, double dt, bool
       previousValid
           ? (virial ? listedRow<Friction, true, true> : listedRow<Friction, true, false>)
           : (virial ? listedRow<Friction, false, true> : listedRow<Friction, false, false>);
-  const NearPairsFrame frame{p.x.data(),
-                             p.y.data(),
-                             p.R.data(),
-                             nl.pairs.data(),
-                             nl.start.data(),
-                             nl.owner.data(),
-                             nl.rowStart.data(),
-                             rows,
-                             nl.periodicY,
-                             s.Lx,
-                             K.shift,
-                             K.H,
-                             s.strain,
-                             nl.maxContactDistance,
-                             nl.forcePasses++};
+  const NearPairsFrame frame = nearPairsFrame(s, nl, K);
   // One list per member (a team never has more members than threads asked for).
   const size_t members = static_cast<size_t>(std::max(threads, 1));
   if (nl.near.size() < members) nl.near.resize(members);

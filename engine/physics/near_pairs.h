@@ -21,16 +21,16 @@ struct PairState;
 
 // What the list and its check read of the state and the neighbour list.
 struct NearPairsFrame {
-  const double *x, *y, *R;
-  const PairState* pairs;
-  const int32_t *start, *owner, *rowStart;
-  int rows;
-  bool periodicY;             // Lees-Edwards: the top row's pairs reach row 0 through the seam
-  double Lx;                  // x image
-  double shift, H;            // Lees-Edwards image one box up (0 with walls)
-  double strain;              // what the affine part of a disk's displacement is counted from
-  double maxContactDistance;  // 2 R_max: bounds a touching pair's separation in y
-  int64_t pass;               // this force pass's number (NeighborList::forcePasses)
+  const double *x = nullptr, *y = nullptr, *R = nullptr;
+  const PairState* pairs = nullptr;
+  const int32_t *start = nullptr, *owner = nullptr, *rowStart = nullptr;
+  int rows = 0;
+  bool periodicY = false;         // Lees-Edwards: the top row's pairs reach row 0 through the seam
+  double Lx = 0;                  // x image
+  double shift = 0, H = 0;        // Lees-Edwards image one box up (0 with walls)
+  double strain = 0;              // what the affine part of a disk's displacement is counted from
+  double maxContactDistance = 0;  // 2 R_max: bounds a touching pair's separation in y
+  int64_t pass = 0;               // this force pass's number (NeighborList::forcePasses)
 };
 
 struct NearPairs {
