@@ -414,6 +414,26 @@ void expectJumpCaught(
   });
 }
 
+// How far to narrow the box along x for the first pair across the x seam to overlap by 1e-3
+// (from the state, not a fixed step: another compiler's rounding settles other gaps).
+double narrowingThatCloses(const Jittered& a) {
+  const NeighborList& nl = a.neighbors;
+  const Particles& p = a.state.p;
+  double best = INFINITY;
+  for (int32_t i = 0; i + 1 < static_cast<int32_t>(nl.start.size()); ++i)
+    for (int32_t k = nl.start[i]; k < nl.start[i + 1]; ++k) {
+      const PairState& pk = nl.pairs[k];
+      if (pk.image == 0 || pk.imageY != 0 || pk.fn > 0) continue;
+      const int32_t j = pk.partner;
+      const double dx = p.x[j] - p.x[i] + pk.image * a.state.Lx, dy = p.y[j] - p.y[i];
+      const double reach = p.R[i] + p.R[j] - 1e-3;
+      // Narrowing by d moves the image by -image d: closer where image dx > 0.
+      if (pk.image * dx <= 0 || reach * reach <= dy * dy) continue;
+      best = std::min(best, std::abs(dx) - std::sqrt(reach * reach - dy * dy));
+    }
+  return best;
+}
+
 int rowOf(const NeighborList& nl, int32_t disk) {
   return static_cast<int>(std::upper_bound(nl.rowStart.begin(), nl.rowStart.end(), disk) -
                           nl.rowStart.begin()) -
@@ -473,8 +493,12 @@ TEST(PairPasses, NearPairsAreListedAgainBeforeALeftOutPairTouches) {
                  [](Jittered& j) { j.state.walls.topShift += 0.1; });
   }
   {
-    SCOPED_TRACE("the box narrows along x by 0.03 D");
-    expectCaught(settledCopies(BoundaryKind::Walls, 1), 1, [](Jittered& j) { j.state.Lx -= 0.03; });
+    SCOPED_TRACE("the box narrows along x until a pair across the x seam touches");
+    auto copies = settledCopies(BoundaryKind::Walls, 1);
+    const double by = narrowingThatCloses(copies.first);
+    ASSERT_GT(by, 0.0);
+    ASSERT_LT(by, 0.5 * copies.first.neighbors.skin) << "within the neighbour list's reach";
+    expectCaught(copies, 1, [by](Jittered& j) { j.state.Lx -= by; });
   }
   {
     SCOPED_TRACE("the Lees-Edwards box narrows by 0.05 D");
