@@ -217,11 +217,12 @@ void listedRow(const Kernel K, int32_t begin, int32_t end, RowSums& rowSums,
     if (!pairLaw<Friction, Lagged, true>(K, k, o, sums, f)) continue;
     const int32_t j = f.partner;
     // j in the row above: its forces go to the carry arrays. Picked through a mask, as a
-    // branch it would be a coin toss per pair.
+    // branch it would be a coin toss per pair. Not __restrict: px may be fx itself (GCC made
+    // the same code with it, 1.30186e9 instructions at 16,000 disks either way).
     const uintptr_t carried = -static_cast<uintptr_t>(k >= K.split[i]);
-    double* __restrict px = pick(carried, K.carryX, fx);
-    double* __restrict py = pick(carried, K.carryY, fy);
-    double* __restrict pt = pick(carried, K.carryT, tq);
+    double* px = pick(carried, K.carryX, fx);
+    double* py = pick(carried, K.carryY, fy);
+    double* pt = pick(carried, K.carryT, tq);
     px[j] += f.x, py[j] += f.y;
     fx[i] -= f.x, fy[i] -= f.y;
     if (Virial) sums.virialX += f.separationY * f.x, sums.virialY += f.separationY * f.y;
