@@ -16,8 +16,13 @@ namespace {
 
 using nlohmann::json;
 
-const std::string kTools = std::string(SHEARLAB_SOURCE_DIR) + "/tools/";
-const std::string kTool = kTools + "accuracy_map.py";
+// Runs tools/`script` with `args` on Debian's python3; its exit code, and its output in
+// dir/tool.out.
+int runTool(const std::string& script, const std::string& args, const std::string& dir) {
+  const std::string cmd = "'" + python::interpreter() + "' -B '" + SHEARLAB_SOURCE_DIR + "/tools/" +
+                          script + "' " + args + " > '" + dir + "/tool.out' 2>&1";
+  return std::system(cmd.c_str());
+}
 
 // mu and phi of the explicit step at the default stiffness, seeds 7, 8, 9; the implicit step's
 // at each seed is these plus kOffset (mu) and kOffset / 10 (phi).
@@ -68,9 +73,8 @@ TEST(AccuracyMap, ComparesAnIntegratorWithTheExplicitStepSeedBySeed) {
   SHEARLAB_REQUIRE_PYTHON_MODULE("matplotlib");
   const std::string dir = cli::scratchDir("accuracy_map");
   cli::writeFile(dir + "/sweep.csv", syntheticSweep());
-  const std::string cmd = "'" + python::interpreter() + "' -B '" + kTool + "' '" + dir + "' '" +
-                          dir + "/out' > '" + dir + "/tool.out' 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << cli::slurp(dir + "/tool.out");
+  ASSERT_EQ(runTool("accuracy_map.py", "'" + dir + "' '" + dir + "/out'", dir), 0)
+      << cli::slurp(dir + "/tool.out");
   const json map = json::parse(cli::slurp(dir + "/out/accuracy.json"));
 
   const json* implicit = entry(map, "implicit, dt_factor 30", {7, 8, 9});
@@ -125,9 +129,8 @@ TEST(AccuracyMap, SeedYardstickDividesByTheScatterOfADifference) {
   paired["seeds"] = {7, 8};
   map["dt_factor"] = {json{{"setting", "0.05"}, {"reference", true}}, row, paired};
   cli::writeFile(dir + "/accuracy.json", map.dump());
-  const std::string cmd = "'" + python::interpreter() + "' -B '" + kTools + "seed_yardstick.py' '" +
-                          dir + "/accuracy.json' > '" + dir + "/tool.out' 2>&1";
-  ASSERT_EQ(std::system(cmd.c_str()), 0) << cli::slurp(dir + "/tool.out");
+  ASSERT_EQ(runTool("seed_yardstick.py", "'" + dir + "/accuracy.json'", dir), 0)
+      << cli::slurp(dir + "/tool.out");
   const std::string out = cli::slurp(dir + "/tool.out");
   EXPECT_NE(out.find("mu 1, phi 0.1"), std::string::npos) << out;
   EXPECT_NE(out.find("| dt_factor | 0.2 | +2.0 | -1.0 | - |"), std::string::npos) << out;

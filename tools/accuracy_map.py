@@ -104,7 +104,7 @@ def explicit_at_stiffness(row, base, delta_points, seed_points):
     sweep ran it at (the base and seed points at the default Delta), so that a setting run at
     several seeds is compared seed by seed."""
     if not stiffness(row):
-        return [base] + [r for r in seed_points if r is not base]
+        return runs_at_defaults(base, seed_points)
     match = [r for r in delta_points if r is not base and
              math.isclose(number(r["Delta"]), number(row["Delta"]), rel_tol=1e-9)]
     if not match:
@@ -112,11 +112,16 @@ def explicit_at_stiffness(row, base, delta_points, seed_points):
     return match
 
 
+def runs_at_defaults(base, seed_points):
+    """The base point and the seed points (which hold the base once the sweep has any)."""
+    return [base] + [r for r in seed_points if r is not base]
+
+
 def seed_scatter(base, seed_points):
     """Sample s.d. of the seed runs' means (the base point's among them) per observable: how far
     independent runs of one scene scatter, which the block errors of one window understate
     where the run wanders more slowly than a block. 0 with fewer than three runs."""
-    runs = [base] + [r for r in seed_points if r is not base]
+    runs = runs_at_defaults(base, seed_points)
     out = {"runs": len(runs)}
     for o in OBSERVABLES:
         means = [number(r[o]) for r in runs]
@@ -222,10 +227,8 @@ def main(argv):
         group = knobs.get(knob)
         if not group:
             continue
-        if knob == "seed":
-            ref = base
-        elif knob == "integrator":
-            ref = None  # per point: the explicit step at the point's stiffness (below)
+        if knob in ("seed", "integrator"):
+            ref = base  # an integrator's point: against the explicit step at its stiffness (below)
         else:
             pick = FINEST[knob]
             target = pick(number(setting(r, knob)) for r in group)
@@ -236,11 +239,10 @@ def main(argv):
             r = runs[0]
             if knob == "integrator":
                 refs = explicit_at_stiffness(r, base, knobs.get("Delta", []), knobs.get("seed", []))
-                is_ref = any(x is base for x in runs)
             else:
                 # The runs of the reference's setting, all its seeds (one run for the seed knob).
                 refs = next((s for s in settings if any(x is ref for x in s)), [ref])
-                is_ref = any(x is ref for x in runs)
+            is_ref = any(x is ref for x in runs)
             shared = {seed_of(x) for x in runs} & {seed_of(x) for x in refs}
             if len(runs) > 1 and not is_ref and len(shared) < 2:
                 print(f"accuracy_map: {knob} {setting(r, knob)} shares {len(shared)} seed(s) with its "

@@ -34,7 +34,7 @@ def main(argv):
     print("| knob | setting | d mu / seeds | d phi / seeds | d L / seeds |")
     print("|---|---|---|---|---|")
     for knob, entries in result.items():
-        if knob in ("seed", "seed_scatter"):
+        if knob == "seed":
             continue
         for e in entries:
             if e["reference"]:
