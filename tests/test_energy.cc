@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "test_support.h"
 
@@ -121,33 +122,33 @@ Window measure(const Scene& scene, const std::vector<char>& saved, double strain
   return w;
 }
 
-TEST(EnergyBalance, TimeAveragedBalanceClosesWithinTwoPercent) {
-  Scene sc = testing::quickScene(250, 0.5, 0.02, 10.0);
+// The scene's state 3 strains in: past the start-up and its pre-shear (2 strains), where the
+// model's own wall holds p.
+std::vector<char> savedPastPreshear(const Scene& sc) {
   Simulation sim(sc);
   sim.finishPreparation();
-  // Past the start-up and its pre-shear (2 strains), where the model's own wall holds p.
   sim.advance(std::llround(3.0 / (sc.gammaDot() * sc.dt())));
-  ASSERT_FALSE(sim.inPreshear());
+  EXPECT_FALSE(sim.inPreshear());
   BinaryWriter saved;
   sim.save(saved);
-  const Window w = measure(sc, saved.bytes(), 3.0);
+  return saved.bytes();
+}
+
+TEST(EnergyBalance, TimeAveragedBalanceClosesWithinTwoPercent) {
+  const Scene sc = testing::quickScene(250, 0.5, 0.02, 10.0);
+  const Window w = measure(sc, savedPastPreshear(sc), 3.0);
   EXPECT_LT(w.residual(), 0.02);
   EXPECT_GT(w.slid, 0.0);
   EXPECT_GT(w.visc, 0.0);
 }
 
 TEST(EnergyBalance, SystematicResidualShrinksWithTheTimeStep) {
-  Scene sc = testing::quickScene(250, 0.5, 0.02, 10.0);
-  Simulation sim(sc);
-  sim.finishPreparation();
-  sim.advance(std::llround(3.0 / (sc.gammaDot() * sc.dt())));
-  ASSERT_FALSE(sim.inPreshear());
-  BinaryWriter saved;
-  sim.save(saved);
+  const Scene sc = testing::quickScene(250, 0.5, 0.02, 10.0);
+  const std::vector<char> saved = savedPastPreshear(sc);
   Scene coarse = sc, fine = sc;
   coarse.dt_factor = 0.2;
   fine.dt_factor = 0.05;
-  const Window a = measure(coarse, saved.bytes(), 0.3), b = measure(fine, saved.bytes(), 0.3);
+  const Window a = measure(coarse, saved, 0.3), b = measure(fine, saved, 0.3);
   ASSERT_GT(a.systematic(), 0.0);
   // First order: a quarter of dt should give clearly less than half the error.
   EXPECT_LT(b.systematic(), 0.5 * a.systematic())
