@@ -62,6 +62,17 @@ def _fmt_exp(fit):
     return "—" if not fit else f"{fit['exponent']:.3f} ± {fit['exponent_err']:.1g}"
 
 
+def _finish_log_log(fig, ax, sweep, path, xlabel, ylabel, title):
+    """Both axes logarithmic, the labels and title, the note on unsteady points, the file."""
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ps.note_unsteady(ax, sweep.any_unsteady)
+    ps.finish(fig, [ax], path)
+
+
 def phase_diagram(sweep, path):
     """J_c(mu_p) where D_cont / D_visc = 1, every point coloured by its regime (PRE 95 012605
     Fig. 1)."""
@@ -126,16 +137,11 @@ def dissipation_ratio(sweep, path):
         ps.series(ax, rows["mu_p"], rows["cont_visc_ratio"], rows["cont_visc_ratio_err"],
                   steady=rows["steady"], colour=cmap(0.9 * k / max(len(js) - 1, 1)),
                   marker=ps.MARKERS[k % len(ps.MARKERS)], label=f"$J = {ps.power_of_ten(j)}$")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
     ax.axhline(1, color="0.3", lw=0.9, ls=":")
     ax.text(0.01, 1, "$D_{cont} = D_{visc}$", transform=ax.get_yaxis_transform(), va="bottom",
             fontsize=8, color="0.3")
-    ax.set_xlabel("particle friction coefficient $\\mu_p$")
-    ax.set_ylabel("$D_{cont} / D_{visc}$")
-    ax.set_title("contact against viscous dissipation")
-    ps.note_unsteady(ax, sweep.any_unsteady)
-    ps.finish(fig, [ax], path)
+    _finish_log_log(fig, ax, sweep, path, "particle friction coefficient $\\mu_p$",
+                    "$D_{cont} / D_{visc}$", "contact against viscous dissipation")
 
 
 def roll_slid_ratio(sweep, path):
@@ -154,13 +160,8 @@ def roll_slid_ratio(sweep, path):
         ps.plt.close(fig)
         raise Skip("no point with mu_p > 0 has a positive D_roll / D_slid")
     ax.axhline(1, color="0.3", lw=0.9, ls=":")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel(J_LABEL)
-    ax.set_ylabel("$D_{roll} / D_{slid}$")
-    ax.set_title("dissipation at rolling against sliding contacts")
-    ps.note_unsteady(ax, sweep.any_unsteady)
-    ps.finish(fig, [ax], path)
+    _finish_log_log(fig, ax, sweep, path, J_LABEL, "$D_{roll} / D_{slid}$",
+                    "dissipation at rolling against sliding contacts")
 
 
 def _group_guide(ax, sweep, group, value, slope, text):
@@ -186,13 +187,8 @@ def L_vs_J(sweep, path):
                   ps.mu_p_label(m))
     _group_guide(ax, sweep, VISCOUS_GROUP, lambda r: r["L"], -0.5, "$J^{-1/2}$")
     _group_guide(ax, sweep, SLIDING_GROUP, lambda r: r["L"], -1 / 3, "$J^{-1/3}$ (sliding)")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel(J_LABEL)
-    ax.set_ylabel("$\\mathcal{L} = \\delta V / (\\dot\\gamma D)$")
-    ax.set_title("non-affine velocity fluctuations")
-    ps.note_unsteady(ax, sweep.any_unsteady)
-    ps.finish(fig, [ax], path)
+    _finish_log_log(fig, ax, sweep, path, J_LABEL, "$\\mathcal{L} = \\delta V / (\\dot\\gamma D)$",
+                    "non-affine velocity fluctuations")
 
 
 def _nearest_mu_p(sweep, target):
@@ -218,16 +214,11 @@ def chi_vs_J(sweep, path):
             ps.guide(ax, slope, (rows["J"].min(), rows["J"].max()),
                      (anchor[0], anchor[1] * (1.5 if slope < 0.12 else 0.65)),
                      f"$J^{{{slope:g}}}$ ($\\mu_p = {target:g}$)")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
     ax.axhline(0.03, color="0.3", lw=0.8, ls=":")
     ax.text(0.01, 0.03, "0.03", transform=ax.get_yaxis_transform(), va="bottom", fontsize=7,
             color="0.3")
-    ax.set_xlabel(J_LABEL)
-    ax.set_ylabel("fraction of sliding contacts $\\chi$")
-    ax.set_title("sliding contacts")
-    ps.note_unsteady(ax, sweep.any_unsteady)
-    ps.finish(fig, [ax], path)
+    _finish_log_log(fig, ax, sweep, path, J_LABEL, "fraction of sliding contacts $\\chi$",
+                    "sliding contacts")
 
 
 def LT_over_L(sweep, path):
@@ -243,13 +234,8 @@ def LT_over_L(sweep, path):
         ps.plt.close(fig)
         raise Skip("no mu_p > 0 with L_T and L")
     _group_guide(ax, sweep, SLIDING_GROUP, lambda r: r["L_T"] / r["L"], 0.3, "$J^{0.3}$ (sliding)")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel(J_LABEL)
-    ax.set_ylabel("$\\mathcal{L}_T / \\mathcal{L}$")
-    ax.set_title("sliding velocity against velocity fluctuations")
-    ps.note_unsteady(ax, sweep.any_unsteady)
-    ps.finish(fig, [ax], path)
+    _finish_log_log(fig, ax, sweep, path, J_LABEL, "$\\mathcal{L}_T / \\mathcal{L}$",
+                    "sliding velocity against velocity fluctuations")
 
 
 def LR_over_L(sweep, path):
@@ -268,13 +254,9 @@ def LR_over_L(sweep, path):
         ps.guide(ax, -0.5, (rows["L"].min(), rows["L"].max()), (anchor[0], anchor[1] * 0.7),
                  "$\\mathcal{L}^{-1/2}$ ($\\mu_p = 0.3$)")
     ax.axhline(1, color="0.3", lw=0.8, ls=":")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("$\\mathcal{L} = \\delta V / (\\dot\\gamma D)$")
-    ax.set_ylabel("$\\mathcal{L}_R / \\mathcal{L}$ (relative velocity of contacting disks)")
-    ax.set_title("relative against non-affine velocity")
-    ps.note_unsteady(ax, sweep.any_unsteady)
-    ps.finish(fig, [ax], path)
+    _finish_log_log(fig, ax, sweep, path, "$\\mathcal{L} = \\delta V / (\\dot\\gamma D)$",
+                    "$\\mathcal{L}_R / \\mathcal{L}$ (relative velocity of contacting disks)",
+                    "relative against non-affine velocity")
 
 
 def flow_curves(sweep, path):
@@ -346,13 +328,8 @@ def boyer(sweep, path):
     jj = np.logspace(np.log10(sweep.points["J"].min()), np.log10(sweep.points["J"].max()), 80)
     ax.plot(jj, np.sqrt(jj) / (1 + np.sqrt(jj)), "k-", lw=1.3,
             label="Boyer et al.: $\\phi_c/\\phi = 1 + J^{1/2}$")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel(J_LABEL)
-    ax.set_ylabel("$(\\phi_c - \\phi) / \\phi_c$")
-    ax.set_title("distance to jamming against experiment")
-    ps.note_unsteady(ax, sweep.any_unsteady)
-    ps.finish(fig, [ax], path)
+    _finish_log_log(fig, ax, sweep, path, J_LABEL, "$(\\phi_c - \\phi) / \\phi_c$",
+                    "distance to jamming against experiment")
 
 
 # Every figure of `shearlab figures`, in the order they are drawn.
