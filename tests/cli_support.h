@@ -1,5 +1,6 @@
-// Driving the `shearlab` binary from tests: scratch folders, runs with captured stderr, runs
-// in the background (to signal or kill them), waiting for files, comparing outputs.
+// Driving the `shearlab` binary from tests: scratch folders, runs with captured stderr (or
+// stdout and stderr), runs in the background (to signal or kill them), waiting for files, comparing
+// outputs.
 #pragma once
 #include <signal.h>
 #include <sys/wait.h>
@@ -54,8 +55,10 @@ inline int exitCode(int status) {
   return -1000;
 }
 
-// Starts the binary in the background with stdout discarded and stderr to `errFile`.
-inline pid_t start(const std::vector<std::string>& args, const std::string& errFile) {
+// Starts the binary in the background with stderr to `errFile` and stdout to `outFile`
+// (discarded by default).
+inline pid_t start(const std::vector<std::string>& args, const std::string& errFile,
+                   const std::string& outFile = "/dev/null") {
   std::fflush(stdout);  // or the child's freopen would write the parent's buffer a second time
   std::fflush(stderr);
   const pid_t pid = fork();
@@ -63,7 +66,8 @@ inline pid_t start(const std::vector<std::string>& args, const std::string& errF
     std::vector<char*> argv{const_cast<char*>(kBinary.c_str())};
     for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
-    if (!freopen("/dev/null", "w", stdout) || !freopen(errFile.c_str(), "w", stderr)) _exit(126);
+    if (!freopen(outFile.c_str(), "w", stdout) || !freopen(errFile.c_str(), "w", stderr))
+      _exit(126);
     execv(kBinary.c_str(), argv.data());
     _exit(127);
   }
@@ -84,6 +88,18 @@ inline Result run(const std::vector<std::string>& args, const std::string& errFi
           : errFile;
   const int code = wait(start(args, err));
   return {code, slurp(err)};
+}
+
+// Runs the binary to completion with stdout and stderr captured apart.
+struct Output {
+  int code;  // exit code, or -signal if killed
+  std::string out, err;
+};
+inline Output runCapturing(const std::vector<std::string>& args) {
+  const std::string base =
+      (fs::temp_directory_path() / ("shearlab_capture_" + std::to_string(getpid()))).string();
+  const int code = wait(start(args, base + ".err", base + ".out"));
+  return {code, slurp(base + ".out"), slurp(base + ".err")};
 }
 
 // Polls `ready` every 10 ms; false if it did not come true within `seconds`.

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "cli_support.h"
 #include "engine/io/observable_log.h"
 #include "engine/io/xyz.h"
 #include "sanitizer_build.h"
@@ -21,36 +22,19 @@ namespace shearlab {
 namespace {
 
 namespace fs = std::filesystem;
+using cli::firstDifference;
+using cli::kBinary;
+using cli::Output;
+using cli::Result;
+using cli::run;
+using cli::runCapturing;
+using cli::slurp;
 using nlohmann::json;
-
-const std::string kBinary = SHEARLAB_BINARY;
-
-struct Result {
-  int code;
-  std::string err;
-};
 
 std::string scratch(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("shearlab_cli_" + std::to_string(getpid()));
   fs::create_directories(dir);
   return (dir / name).string();
-}
-
-std::string slurp(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-// Runs the binary with arguments, capturing stderr; stdout is discarded.
-Result run(const std::vector<std::string>& args) {
-  const std::string err = scratch("stderr.txt");
-  std::string cmd = kBinary;
-  for (const auto& a : args) cmd += " '" + a + "'";
-  cmd += " > /dev/null 2> '" + err + "'";
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(err)};
 }
 
 std::string writePreset(const std::string& name, const std::string& content) {
@@ -163,40 +147,6 @@ TEST(Cli, RefusesScenesThatDoNotFitInMemory) {
   EXPECT_FALSE(fs::exists(scratch("huge_out")));
 }
 
-// Starts a run in the background and returns its pid.
-pid_t startRun(const std::vector<std::string>& args, const std::string& errFile) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    std::vector<char*> argv;
-    argv.push_back(const_cast<char*>(kBinary.c_str()));
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    freopen("/dev/null", "w", stdout);
-    freopen(errFile.c_str(), "w", stderr);
-    execv(kBinary.c_str(), argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
-// Empty when equal, else where the two files first differ.
-std::string firstDifference(const std::string& a, const std::string& b) {
-  const std::string x = slurp(a), y = slurp(b);
-  if (x == y) return "";
-  size_t k = 0;
-  while (k < x.size() && k < y.size() && x[k] == y[k]) ++k;
-  const size_t line = static_cast<size_t>(std::count(x.begin(), x.begin() + k, '\n')) + 1;
-  return a + " and " + b + " differ from byte " + std::to_string(k) + " (line " +
-         std::to_string(line) + "; sizes " + std::to_string(x.size()) + ", " +
-         std::to_string(y.size()) + ")";
-}
-
-size_t logLines(const std::string& path) {
-  std::ifstream f(path);
-  return static_cast<size_t>(
-      std::count(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>(), '\n'));
-}
-
 void interruptAndResume(int signal, int expectedCode) {
   const std::string preset = writePreset("longer.json", kTiny);
   const std::string ref = scratch("ref_" + std::to_string(signal)),
@@ -210,10 +160,11 @@ void interruptAndResume(int signal, int expectedCode) {
 
   std::vector<std::string> b = {"run", preset, "--out", cut};
   b.insert(b.end(), extra.begin(), extra.end());
-  const pid_t pid = startRun(b, scratch("cut_err.txt"));
+  const pid_t pid = cli::start(b, scratch("cut_err.txt"));
   // Wait until some samples are logged, then interrupt mid-run.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (logLines(cut + "/observables.jsonl") < 10 && std::chrono::steady_clock::now() < deadline)
+  while (cli::lineCount(cut + "/observables.jsonl") < 10 &&
+         std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   kill(pid, signal);
   int status = 0;
@@ -224,8 +175,8 @@ void interruptAndResume(int signal, int expectedCode) {
   ASSERT_TRUE(fs::exists(cut + "/checkpoint.bin"));
   // Every line of the interrupted log is valid JSON.
   EXPECT_NO_THROW(readObservableLog(cut + "/observables.jsonl"));
-  const size_t linesAtStop = logLines(cut + "/observables.jsonl");
-  EXPECT_LT(linesAtStop, logLines(ref + "/observables.jsonl")) << "stopped too late to test";
+  const size_t linesAtStop = cli::lineCount(cut + "/observables.jsonl");
+  EXPECT_LT(linesAtStop, cli::lineCount(ref + "/observables.jsonl")) << "stopped too late to test";
 
   const Result resumed = run({"run", "--resume", cut, "--threads", "2"});
   ASSERT_EQ(resumed.code, 0) << resumed.err;
@@ -243,20 +194,6 @@ TEST(Cli, SigintCheckpointsAndResumeIsBitIdentical) {
 }
 TEST(Cli, SigtermCheckpointsAndResumeIsBitIdentical) {
   interruptAndResume(SIGTERM, 143);
-}
-
-// Runs the binary capturing stdout and stderr separately.
-struct Output {
-  int code;
-  std::string out, err;
-};
-Output runCapturing(const std::vector<std::string>& args) {
-  const std::string out = scratch("stdout.txt"), err = scratch("stderr.txt");
-  std::string cmd = kBinary;
-  for (const auto& a : args) cmd += " '" + a + "'";
-  cmd += " > '" + out + "' 2> '" + err + "'";
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
 
 TEST(Cli, EverySubcommandAnswersHelpOnStdoutWithExitZero) {
