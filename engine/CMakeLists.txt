@@ -57,6 +57,7 @@ target_link_libraries(shearlab_io PUBLIC shearlab_engine nlohmann_json::nlohmann
 add_library(shearlab_run STATIC
   run/engine_thread.cc
   run/estimate.cc
+  run/faster_route.cc
   run/systematics.cc
   run/run.cc
   run/replay.cc

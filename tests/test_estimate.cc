@@ -5,10 +5,13 @@
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "cli_support.h"
+#include "engine/io/preset.h"
 #include "engine/physics/prepare.h"
 #include "engine/run/estimate.h"
+#include "engine/run/faster_route.h"
 #include "engine/run/systematics.h"
 #include "test_support.h"
 
@@ -96,6 +99,95 @@ TEST(Estimate, TheCommandPrintsStepsTimeAndMemoryForAPresetByName) {
   const cli::Result bad = cli::run({"estimate", "no-such-preset"});
   EXPECT_EQ(bad.code, 2);
   EXPECT_NE(bad.err.find("no-such-preset"), std::string::npos) << bad.err;
+}
+
+// The flags a user is told to add give the very scene that was priced.
+std::vector<std::string> assignmentsOf(const std::string& flags) {
+  std::vector<std::string> out;
+  std::istringstream words(flags);
+  for (std::string flag, value; words >> flag >> value;) {
+    EXPECT_EQ(flag, "--set") << flags;
+    out.push_back(value);
+  }
+  return out;
+}
+
+TEST(Estimate, AFasterRouteIsNamedWhereTheMapMeasuredOne) {
+  const Scene s = testing::quickScene(400, 0.5, 1e-4, 8.0);
+  const auto route = fasterRoute(s);
+  ASSERT_TRUE(route);
+  const Scene& r = route->scene;
+  EXPECT_TRUE(r.implicit());
+  EXPECT_TRUE(r.adaptive_dt);
+  EXPECT_EQ(r.dt_factor, 30.0);
+  EXPECT_EQ(r.adaptive_displacement, 5.0);
+  Scene told = s;
+  applyOverrides(told, assignmentsOf(setFlags(route->assignments)));
+  EXPECT_EQ(sceneHash(told), sceneHash(r));
+  // The same physics otherwise: only the step changed, 300 times longer.
+  Scene back = r;
+  back.integrator = s.integrator, back.adaptive_dt = s.adaptive_dt;
+  back.dt_factor = s.dt_factor, back.adaptive_displacement = s.adaptive_displacement;
+  EXPECT_EQ(sceneHash(back), sceneHash(s));
+  EXPECT_NEAR(r.dt() / s.dt(), 30.0 / s.dt_factor, 1e-12 * 300);
+  // What the map measured at the nearer of its two J.
+  for (auto [J, at] :
+       {std::pair{1e-4, "J = 1e-4"}, {3e-4, "J = 1e-4"}, {5e-4, "J = 1e-3"}, {1e-3, "J = 1e-3"}}) {
+    Scene atJ = s;
+    atJ.J = J;
+    const auto named = fasterRoute(atJ);
+    ASSERT_TRUE(named) << J;
+    EXPECT_NE(named->measured.find(at), std::string::npos) << J << ": " << named->measured;
+  }
+}
+
+TEST(Estimate, NoFasterRouteWhereTheMapMeasuredNone) {
+  const Scene s = testing::quickScene(400, 0.5, 1e-4, 8.0);
+  Scene fast = s;
+  fast.J = 1.1e-3;  // above the J = 1e-3 map, where the gain falls to 1.5-1.8x at 1e-2
+  Scene implicitStep = s;
+  applyOverrides(implicitStep, {"integrator=overdamped_implicit"});
+  Scene inertial = s;
+  applyOverrides(inertial, {"integrator=inertial"});
+  Scene adaptive = s;
+  applyOverrides(adaptive, {"adaptive_dt=true"});
+  Scene box = s;
+  applyOverrides(box, {"boundary=lees_edwards"});
+  Scene scheduled = s;
+  scheduled.schedule = "4 J=0.01";
+  for (const Scene& none : {fast, implicitStep, inertial, adaptive, box, scheduled})
+    EXPECT_FALSE(fasterRoute(none)) << sceneToJson(none).dump();
+}
+
+TEST(Estimate, TheCommandNamesTheFasterRouteAtLowJ) {
+  const cli::Output low =
+      cli::runCapturing({"estimate", "demo", "--set", "J=1e-4", "--rate", "2e7"});
+  ASSERT_EQ(low.code, 0) << low.err;
+  EXPECT_NE(low.out.find("faster: --set integrator=overdamped_implicit --set adaptive_dt=true"),
+            std::string::npos)
+      << low.out;
+  EXPECT_NE(low.out.find("the route, measured at J = 1e-4"), std::string::npos) << low.out;
+  // A given rate is the explicit step's: the route is named, not priced with it.
+  EXPECT_EQ(low.out.find("less here"), std::string::npos) << low.out;
+  const cli::Output high =
+      cli::runCapturing({"estimate", "demo", "--set", "J=1e-2", "--rate", "2e7"});
+  ASSERT_EQ(high.code, 0) << high.err;
+  EXPECT_EQ(high.out.find("faster:"), std::string::npos) << high.out;
+}
+
+TEST(Estimate, ALongExplicitRunAtLowJNamesTheFasterRouteBeforeItStarts) {
+  const std::string dir = cli::scratchDir("long_low_j"), err = dir + "/stderr.txt";
+  const pid_t pid =
+      cli::start({"run", "demo", "--set", "J=1e-4", "--out", dir + "/run", "--threads", "1"}, err);
+  const bool named = cli::waitFor(
+      [&] { return cli::slurp(err).find("shearlab: the route,") != std::string::npos; }, 60);
+  kill(pid, SIGTERM);  // the notice comes before any work: no need to wait for the run
+  cli::wait(pid);
+  const std::string text = cli::slurp(err);
+  ASSERT_TRUE(named) << text;
+  EXPECT_NE(text.find("shearlab: estimate:"), std::string::npos) << text;
+  EXPECT_NE(text.find("shearlab: faster: --set integrator=overdamped_implicit"), std::string::npos)
+      << text;
 }
 
 TEST(Estimate, SystematicsInterpolateTheAccuracyMap) {

@@ -8,6 +8,7 @@
 #include "engine/io/preset.h"
 #include "engine/physics/simulation.h"
 #include "engine/run/estimate.h"
+#include "engine/run/faster_route.h"
 #include "engine/run/systematics.h"
 #include "preset_lookup.h"
 #include "run_command.h"
@@ -34,7 +35,9 @@ int estimateCommand(const std::vector<std::string>& args) {
           "implicit scene): the cost per "
           "particle-step hardly depends on N (docs/benchmarks.md). The second line is the "
           "systematic error of Delta, N and dt_factor that the accuracy map measured "
-          "(docs/accuracy.md).");
+          "(docs/accuracy.md). At J <= 1e-3 two more lines name the faster route the map "
+          "measured (the implicit step with adaptive substeps), priced here on its own "
+          "measured rate, and what the map measured of it.");
   return runParsed(parser, args, [&] {
     Scene scene;
     try {
@@ -47,10 +50,24 @@ int estimateCommand(const std::vector<std::string>& args) {
     CostEstimate first = estimateCost(scene, 1, 1);
     if (threads == 0)
       threads = recommendedThreads(static_cast<size_t>(first.grains), omp_get_max_threads());
-    if (rate == 0) rate = measureRateOneThread(scene);
+    const bool measured = rate == 0;
+    if (measured) rate = measureRateOneThread(scene);
     const CostEstimate e = estimateCost(scene, rate, threads);
     std::printf("shearlab estimate: %s: %s\n", scene.name.c_str(), describeCost(e).c_str());
     std::printf("shearlab estimate: %s\n", describeSystematics(scene).c_str());
+    if (const auto route = fasterRoute(scene)) {
+      std::string priced;  // a given rate is the scene's step's, not the route's
+      if (measured) {
+        const CostEstimate r =
+            estimateCost(route->scene, measureRateOneThread(route->scene), threads);
+        char buf[96];
+        std::snprintf(buf, sizeof buf, " (%.1fx less here)", e.wallSeconds / r.wallSeconds);
+        priced = ": " + describeCost(r) + buf;
+      }
+      std::printf("shearlab estimate: faster: %s%s\n", setFlags(route->assignments).c_str(),
+                  priced.c_str());
+      std::printf("shearlab estimate: the route, %s\n", route->measured.c_str());
+    }
     return int(kExitOk);
   });
 }

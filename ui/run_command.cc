@@ -22,6 +22,7 @@
 #include "engine/physics/prepare.h"
 #include "engine/physics/simulation.h"
 #include "engine/run/estimate.h"
+#include "engine/run/faster_route.h"
 #include "engine/run/run.h"
 #include "engine/run/sweep_plan.h"
 #include "preset_lookup.h"
@@ -258,6 +259,11 @@ static void printEstimateIfLong(const Scene& scene, int threads) {
     return;
   const CostEstimate e = estimateCost(scene, measureRateOneThread(scene), threads);
   std::fprintf(stderr, "shearlab: estimate: %s\n", describeCost(e).c_str());
+  if (const auto route = fasterRoute(scene))
+    std::fprintf(stderr,
+                 "shearlab: faster: %s (`shearlab estimate` prices it here)\n"
+                 "shearlab: the route, %s\n",
+                 setFlags(route->assignments).c_str(), route->measured.c_str());
 }
 
 int RunCommand::execute() {
