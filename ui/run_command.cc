@@ -260,10 +260,8 @@ static void printEstimateIfLong(const Scene& scene, int threads) {
   const CostEstimate e = estimateCost(scene, measureRateOneThread(scene), threads);
   std::fprintf(stderr, "shearlab: estimate: %s\n", describeCost(e).c_str());
   if (const auto route = fasterRoute(scene))
-    std::fprintf(stderr,
-                 "shearlab: faster: %s (`shearlab estimate` prices it here)\n"
-                 "shearlab: the route, %s\n",
-                 setFlags(route->assignments).c_str(), route->measured.c_str());
+    for (const std::string& line : routeNotice(*route))
+      std::fprintf(stderr, "shearlab: %s\n", line.c_str());
 }
 
 int RunCommand::execute() {

@@ -48,4 +48,9 @@ std::string setFlags(const std::vector<std::string>& assignments) {
   return flags;
 }
 
+std::vector<std::string> routeNotice(const FasterRoute& route) {
+  return {"faster: " + setFlags(route.assignments) + " (`shearlab estimate` prices it here)",
+          "the route, " + route.measured};
+}
+
 }  // namespace shearlab

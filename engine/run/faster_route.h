@@ -23,5 +23,8 @@ std::optional<FasterRoute> fasterRoute(const Scene& s);
 
 // "--set integrator=overdamped_implicit --set adaptive_dt=true ...".
 std::string setFlags(const std::vector<std::string>& assignments);
+// The two lines a run's start prints under its estimate, without the route's own price:
+// "faster: --set ... (`shearlab estimate` prices it here)" and "the route, measured at ...".
+std::vector<std::string> routeNotice(const FasterRoute& route);
 
 }  // namespace shearlab

@@ -12,6 +12,7 @@
 #include "engine/io/preset.h"
 #include "engine/run/engine_thread.h"
 #include "engine/run/estimate.h"
+#include "engine/run/faster_route.h"
 #include "frame_stats.h"
 #include "gui_script.h"
 #include "ui/cli_args.h"
@@ -89,6 +90,9 @@ int runGui(GuiOptions& o) {
     const CostEstimate e =
         estimateCost(run->scene(), measureRateOneThread(run->scene(), 0.15), o.threads);
     std::fprintf(stderr, "shearlab gui: estimate to the end: %s\n", describeCost(e).c_str());
+    if (const auto route = fasterRoute(run->scene()))
+      for (const std::string& line : routeNotice(*route))
+        std::fprintf(stderr, "shearlab gui: %s\n", line.c_str());
   }
   // Mesa's software rasterizer starts a thread per core; the engine's threads need them. The
   // window keeps to the core it draws on (unless LP_NUM_THREADS says otherwise).
