@@ -193,5 +193,20 @@ TEST(Sweep, RefusesAFolderOfAnotherSweepAndBadInput) {
   EXPECT_EQ(cli::run({"sweep", file, "--chain", "7", "--out", dir + "/out"}).code, 2);
 }
 
+TEST(Sweep, TheEstimateNamesTheFasterRouteForItsLowJPoints) {
+  const std::string dir = cli::scratchDir("sweep_route");
+  const std::string low = dir + "/low.json";
+  cli::writeFile(low, std::string(R"({"preset": ")") + SHEARLAB_SOURCE_DIR +
+                          R"(/presets/demo.json", "set": {"N": 100, "strain": 1},
+                             "grid": {"J": [1e-4, 1e-3, 1e-2]}})");
+  const auto r = cli::run({"sweep", low, "--estimate"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("2 of the 3 points"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(R"("integrator":"overdamped_implicit")"), std::string::npos) << r.err;
+  const auto high = cli::run({"sweep", sweepFile(dir), "--estimate"});  // J 0.1 and 0.03
+  ASSERT_EQ(high.code, 0) << high.err;
+  EXPECT_EQ(high.err.find("faster route"), std::string::npos) << high.err;
+}
+
 }  // namespace
 }  // namespace shearlab

@@ -9,10 +9,13 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "cli_args.h"
 #include "engine/io/checkpoint.h"
+#include "engine/io/preset.h"
 #include "engine/run/estimate.h"
+#include "engine/run/faster_route.h"
 #include "engine/run/sweep_plan.h"
 #include "engine/run/sweep_table.h"
 #include "preset_lookup.h"
@@ -120,6 +123,24 @@ void printEstimate(const SweepPlan& plan, const std::vector<double>& seconds, in
                "one thread, %s on %d job%s here\n",
                plan.points.size(), plan.chains.size(), steps, formatDuration(total).c_str(),
                formatDuration(total / std::max(1, jobs)).c_str(), jobs, jobs == 1 ? "" : "s");
+  // Named, not priced: each implicit point would take a calibration of its own.
+  size_t routed = 0;
+  std::optional<FasterRoute> route;
+  for (const SweepPoint& p : plan.points)
+    if (auto r = fasterRoute(p.scene)) ++routed, route = std::move(r);
+  if (!route) return;
+  const json resolved = sceneToJson(route->scene);
+  json fields = json::object();  // the route's fields as a sweep's "set" takes them
+  for (const std::string& a : route->assignments) {
+    const std::string key = a.substr(0, a.find('='));
+    fields[key] = resolved.at(key);
+  }
+  std::fprintf(stderr,
+               "shearlab sweep: %zu of the %zu points (a fixed explicit step between walls at "
+               "J <= 1e-3) have a faster route, %s on those points: 5-11x less wall time "
+               "at J = 1e-3 to 1e-4 in the accuracy map (docs/accuracy.md \"How long a point at "
+               "J = 1e-4 takes\"; `shearlab estimate` prices a point)\n",
+               routed, plan.points.size(), fields.dump().c_str());
 }
 
 void printTable(const json& rows) {
