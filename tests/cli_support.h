@@ -87,7 +87,9 @@ inline Result run(const std::vector<std::string>& args, const std::string& errFi
           ? (fs::temp_directory_path() / ("shearlab_stderr_" + std::to_string(getpid()))).string()
           : errFile;
   const int code = wait(start(args, err));
-  return {code, slurp(err)};
+  const Result r{code, slurp(err)};
+  if (errFile.empty()) fs::remove(err);
+  return r;
 }
 
 // Runs the binary to completion with stdout and stderr captured apart.
@@ -99,7 +101,9 @@ inline Output runCapturing(const std::vector<std::string>& args) {
   const std::string base =
       (fs::temp_directory_path() / ("shearlab_capture_" + std::to_string(getpid()))).string();
   const int code = wait(start(args, base + ".err", base + ".out"));
-  return {code, slurp(base + ".out"), slurp(base + ".err")};
+  const Output o{code, slurp(base + ".out"), slurp(base + ".err")};
+  fs::remove(base + ".out"), fs::remove(base + ".err");
+  return o;
 }
 
 // Polls `ready` every 10 ms; false if it did not come true within `seconds`.

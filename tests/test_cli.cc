@@ -167,10 +167,7 @@ void interruptAndResume(int signal, int expectedCode) {
          std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   kill(pid, signal);
-  int status = 0;
-  waitpid(pid, &status, 0);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), expectedCode) << slurp(scratch("cut_err.txt"));
+  EXPECT_EQ(cli::wait(pid), expectedCode) << slurp(scratch("cut_err.txt"));  // -signal if killed
   EXPECT_NE(slurp(scratch("cut_err.txt")).find("--resume"), std::string::npos);
   ASSERT_TRUE(fs::exists(cut + "/checkpoint.bin"));
   // Every line of the interrupted log is valid JSON.

@@ -138,7 +138,16 @@ TEST(Estimate, AFasterRouteIsNamedWhereTheMapMeasuredOne) {
     const auto named = fasterRoute(atJ);
     ASSERT_TRUE(named) << J;
     EXPECT_NE(named->measured.find(at), std::string::npos) << J << ": " << named->measured;
+    EXPECT_EQ(named->measured.find("not measured below"), std::string::npos) << J;
   }
+  Scene lower = s;  // beyond the map: named, with that said
+  lower.J = 1e-5;
+  const auto beyond = fasterRoute(lower);
+  ASSERT_TRUE(beyond);
+  EXPECT_NE(beyond->measured.find("not measured below J = 1e-4"), std::string::npos);
+  Scene coarser = s;
+  coarser.dt_factor = 0.2;
+  EXPECT_TRUE(fasterRoute(coarser)) << "a coarser explicit step than the map's reference";
 }
 
 TEST(Estimate, NoFasterRouteWhereTheMapMeasuredNone) {
@@ -155,7 +164,9 @@ TEST(Estimate, NoFasterRouteWhereTheMapMeasuredNone) {
   applyOverrides(box, {"boundary=lees_edwards"});
   Scene scheduled = s;
   scheduled.schedule = "4 J=0.01";
-  for (const Scene& none : {fast, implicitStep, inertial, adaptive, box, scheduled})
+  Scene fine = s;  // the map compared the route with the default dt_factor 0.1
+  fine.dt_factor = 0.05;
+  for (const Scene& none : {fast, implicitStep, inertial, adaptive, box, scheduled, fine})
     EXPECT_FALSE(fasterRoute(none)) << sceneToJson(none).dump();
 }
 
@@ -169,6 +180,13 @@ TEST(Estimate, TheCommandNamesTheFasterRouteAtLowJ) {
   EXPECT_NE(low.out.find("the route, measured at J = 1e-4"), std::string::npos) << low.out;
   // A given rate is the explicit step's: the route is named, not priced with it.
   EXPECT_EQ(low.out.find("less here"), std::string::npos) << low.out;
+  // Priced on a rate of its own, measured here: the route is cheaper than the scene's step.
+  const cli::Output priced = cli::runCapturing({"estimate", "demo", "--set", "J=1e-4"});
+  ASSERT_EQ(priced.code, 0) << priced.err;
+  const size_t less = priced.out.find("x less here)");
+  ASSERT_NE(less, std::string::npos) << priced.out;
+  const size_t open = priced.out.rfind('(', less);
+  EXPECT_GT(std::stod(priced.out.substr(open + 1, less - open - 1)), 1.0) << priced.out;
   const cli::Output high =
       cli::runCapturing({"estimate", "demo", "--set", "J=1e-2", "--rate", "2e7"});
   ASSERT_EQ(high.code, 0) << high.err;
@@ -182,9 +200,10 @@ TEST(Estimate, ALongExplicitRunAtLowJNamesTheFasterRouteBeforeItStarts) {
   const bool named = cli::waitFor(
       [&] { return cli::slurp(err).find("shearlab: the route,") != std::string::npos; }, 60);
   kill(pid, SIGTERM);  // the notice comes before any work: no need to wait for the run
-  cli::wait(pid);
+  const int code = cli::wait(pid);
   const std::string text = cli::slurp(err);
   ASSERT_TRUE(named) << text;
+  EXPECT_EQ(code, 143) << "a stop by SIGTERM, as at any time of a run: " << text;
   EXPECT_NE(text.find("shearlab: estimate:"), std::string::npos) << text;
   EXPECT_NE(text.find("shearlab: faster: --set integrator=overdamped_implicit"), std::string::npos)
       << text;

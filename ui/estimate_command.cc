@@ -35,9 +35,11 @@ int estimateCommand(const std::vector<std::string>& args) {
           "implicit scene): the cost per "
           "particle-step hardly depends on N (docs/benchmarks.md). The second line is the "
           "systematic error of Delta, N and dt_factor that the accuracy map measured "
-          "(docs/accuracy.md). At J <= 1e-3 two more lines name the faster route the map "
-          "measured (the implicit step with adaptive substeps), priced here on its own "
-          "measured rate, and what the map measured of it.");
+          "(docs/accuracy.md). For a fixed explicit step between walls at J <= 1e-3 (dt_factor "
+          "0.1 or coarser) two more lines name the faster route the map measured (the "
+          "implicit step with adaptive substeps), priced here on its own measured rate (only "
+          "named with --rate, which is the scene's step's), and what the map measured of "
+          "it.");
   return runParsed(parser, args, [&] {
     Scene scene;
     try {
@@ -63,6 +65,9 @@ int estimateCommand(const std::vector<std::string>& args) {
         char buf[96];
         std::snprintf(buf, sizeof buf, " (%.1fx less here)", e.wallSeconds / r.wallSeconds);
         priced = ": " + describeCost(r) + buf;
+        if (route->scene.N > calibrationDisks(route->scene))  // its solves grow with N
+          priced += "; priced on " + std::to_string(calibrationDisks(route->scene)) +
+                    " disks, where the solves take fewer iterations than in this packing";
       }
       std::printf("shearlab estimate: faster: %s%s\n", setFlags(route->assignments).c_str(),
                   priced.c_str());

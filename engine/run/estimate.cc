@@ -79,12 +79,17 @@ CostEstimate estimateCost(const Scene& s, double rateOneThread, int threads) {
   return e;
 }
 
+int64_t calibrationDisks(const Scene& s) {
+  // An implicit step's solve takes more iterations in a larger packing, and an adaptive step's
+  // substeps follow the packing's stiffest mode: calibrate both larger (and longer, below).
+  const bool variable = s.implicit() || s.adaptive_dt;
+  return std::min<int64_t>(s.N, variable ? kImplicitCalibrationDisks : kCalibrationDisks);
+}
+
 double measureRateOneThread(const Scene& s, double calibrationSeconds) {
   Scene small = s;
-  // An implicit step's solve takes more iterations in a larger packing, and an adaptive step's
-  // substeps follow the packing's stiffest mode: calibrate both larger and longer.
   const bool variable = s.implicit() || s.adaptive_dt;
-  small.N = std::min<int64_t>(s.N, variable ? kImplicitCalibrationDisks : kCalibrationDisks);
+  small.N = calibrationDisks(s);
   small.Lx = 0;        // the box follows the disks
   small.strain = 1e6;  // never ends while timed
   small.until_steady = false;

@@ -32,6 +32,8 @@ CostEstimate estimateCost(const Scene& s, double rateOneThread, int threads);
 // 1 s for an implicit scene, whose solve grows with the packing), prepared, then
 // timed over `calibrationSeconds` of shear steps.
 double measureRateOneThread(const Scene& s, double calibrationSeconds = 0.3);
+// How many disks that copy has.
+int64_t calibrationDisks(const Scene& s);
 
 // Scenes of one class share a measured rate (particle-steps per second): a fixed explicit or
 // inertial step's cost per particle-step depends mostly on its integrator, friction and

@@ -90,7 +90,8 @@ int runGui(GuiOptions& o) {
     const CostEstimate e =
         estimateCost(run->scene(), measureRateOneThread(run->scene(), 0.15), o.threads);
     std::fprintf(stderr, "shearlab gui: estimate to the end: %s\n", describeCost(e).c_str());
-    if (const auto route = fasterRoute(run->scene()))
+    constexpr double kLongRunSeconds = 60;  // as `shearlab run` names it for long runs only
+    if (const auto route = fasterRoute(run->scene()); route && e.wallSeconds > kLongRunSeconds)
       for (const std::string& line : routeNotice(*route))
         std::fprintf(stderr, "shearlab gui: %s\n", line.c_str());
   }
