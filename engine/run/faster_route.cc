@@ -34,7 +34,7 @@ std::optional<FasterRoute> fasterRoute(const Scene& s) {
     route.measured =
         "measured at J = 1e-4 (mu_p 0.5, 1,000 disks, Delta 1e-3): 11.2x less wall time for a "
         "whole run than the fixed explicit step at dt_factor 0.1, mu, phi and L within 1.4 "
-        "standard errors of its over six seeds";
+        "standard errors of that step's over six seeds";
   else
     route.measured =
         "measured at J = 1e-3 (1,000 disks, Delta 1e-3, one seed): 5.0x less wall time than "

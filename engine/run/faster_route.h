@@ -17,8 +17,9 @@ struct FasterRoute {
   std::string measured;                  // what the map measured of the route, and where
 };
 
-// None where the map measured no gain: J above 1e-3, another integrator or an adaptive step
-// already, a Lees-Edwards box (the implicit step is written for walls), a schedule (J varies).
+// None where the map measured no gain or no comparison: J above 1e-3, another integrator or
+// an adaptive step already, a finer dt_factor than the default 0.1 it was compared with, a
+// Lees-Edwards box (the implicit step is written for walls), a schedule (J varies).
 std::optional<FasterRoute> fasterRoute(const Scene& s);
 
 // "--set integrator=overdamped_implicit --set adaptive_dt=true ...".
